@@ -1,0 +1,96 @@
+"""Adapters between a ``MultibodyPlant`` body and a tyre model (the design's tyre interface).
+
+:class:`RimMotionSensor` measures the rim motion of one body from the plant's body poses and
+spatial velocities; :class:`RimForceApplier` applies a tyre's ``rim_force`` to that body as an
+``ExternallyAppliedSpatialForce`` at its origin, the wheel centre. The same two adapters serve
+every plant, so every tyre model works on every plant.
+"""
+
+import numpy as np
+from pydrake.common.value import AbstractValue
+from pydrake.math import RigidTransform_, RollPitchYaw_
+from pydrake.multibody.math import SpatialForce_, SpatialVelocity_
+from pydrake.multibody.plant import ExternallyAppliedSpatialForce_
+from pydrake.multibody.tree import BodyIndex
+from pydrake.systems.framework import LeafSystem_
+from pydrake.systems.scalar_conversion import TemplateSystem
+
+from shimmy_drake.tyres.interface import RIM_FORCE, RIM_MOTION
+
+
+@TemplateSystem.define("RimMotionSensor_")
+def RimMotionSensor_(T):
+    class Impl(LeafSystem_[T]):
+        """Rim motion [y_r, psi_r, gamma_r, dy_r, dpsi_r, dgamma_r] of a body, road frame.
+
+        y_r is the lateral position of the body origin (the wheel centre); psi_r and gamma_r
+        are the yaw and roll angles of its roll-pitch-yaw decomposition, and the rates are
+        their exact time derivatives from the angular velocity.
+        Inputs ``body_poses``, ``body_spatial_velocities`` (the plant's outputs);
+        output ``rim_motion``.
+        """
+
+        def _construct(self, body_index: int, converter=None):
+            LeafSystem_[T].__init__(self, converter)
+            self._body_index = int(body_index)
+            self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform_[T]()]))
+            self.DeclareAbstractInputPort(
+                "body_spatial_velocities", AbstractValue.Make([SpatialVelocity_[T]()])
+            )
+            self.DeclareVectorOutputPort("rim_motion", len(RIM_MOTION), self._calc_rim_motion)
+
+        def _construct_copy(self, other, converter=None):
+            Impl._construct(self, other._body_index, converter=converter)
+
+        def _calc_rim_motion(self, context, output):
+            pose = self.get_input_port(0).Eval(context)[self._body_index]
+            velocity = self.get_input_port(1).Eval(context)[self._body_index]
+            rpy = RollPitchYaw_[T](pose.rotation())
+            rpy_rate = rpy.CalcRpyDtFromAngularVelocityInParent(velocity.rotational())
+            output.SetFromVector([
+                pose.translation()[1], rpy.yaw_angle(), rpy.roll_angle(),
+                velocity.translational()[1], rpy_rate[2], rpy_rate[0],
+            ])
+
+    return Impl
+
+
+@TemplateSystem.define("RimForceApplier_")
+def RimForceApplier_(T):
+    class Impl(LeafSystem_[T]):
+        """Applies ``rim_force`` = [F_y, M_x, M_z] (road-frame axes) at a body's origin.
+
+        Input ``rim_force``; output ``spatial_forces`` for the plant's
+        ``applied_spatial_force`` input.
+        """
+
+        def _construct(self, body_index: int, converter=None):
+            LeafSystem_[T].__init__(self, converter)
+            self._body_index = int(body_index)
+            self.DeclareVectorInputPort("rim_force", len(RIM_FORCE))
+            self.DeclareAbstractOutputPort(
+                "spatial_forces",
+                lambda: AbstractValue.Make([ExternallyAppliedSpatialForce_[T]()]),
+                self._calc_spatial_forces,
+            )
+
+        def _construct_copy(self, other, converter=None):
+            Impl._construct(self, other._body_index, converter=converter)
+
+        def _calc_spatial_forces(self, context, output):
+            lateral_force, roll_moment, yaw_moment = self.get_input_port(0).Eval(context)
+            zero = 0.0 * lateral_force
+            force = ExternallyAppliedSpatialForce_[T]()
+            force.body_index = BodyIndex(self._body_index)
+            force.p_BoBq_B = np.zeros(3)
+            force.F_Bq_W = SpatialForce_[T](
+                tau=np.array([roll_moment, zero, yaw_moment]),
+                f=np.array([zero, lateral_force, zero]),
+            )
+            output.set_value([force])
+
+    return Impl
+
+
+RimMotionSensor = RimMotionSensor_[None]
+RimForceApplier = RimForceApplier_[None]

@@ -1,0 +1,117 @@
+"""Modes of a state matrix: eigenvalues, frequency, damping, amplitude ratio, phase.
+
+Conventions (thesis ch. 5, design): for each complex pair (taken with Im > 0) the frequency
+is |Im| / 2 pi [Hz], the damping ratio -Re / |lambda|, the amplitude ratio
+eta = |psi_a| / |y_a| [rad/m] from the right eigenvector, and the relative phase xi [deg] in
+(-180, 180], positive when the yaw motion leads the lateral motion. The two suspension
+modes are the complex pairs in which the suspension coordinates participate most; the rest
+are tyre modes. Participation uses the left and right eigenvectors (Perez-Arriaga's
+participation factors |w_ki v_ki|), which, unlike eigenvector magnitudes, do not depend on
+the units of the states.
+"""
+
+import dataclasses
+
+import numpy as np
+import scipy.linalg
+
+# States that make a mode a suspension mode.
+SUSPENSION_STATES = ("y_a", "psi_a", "dy_a", "dpsi_a")
+# Eigenvalues with |Im| below this fraction of |lambda| count as real (non-oscillatory).
+_REAL_TOLERANCE = 1e-9
+
+
+@dataclasses.dataclass(frozen=True)
+class Mode:
+    """One oscillatory mode (a complex pair, represented by its member with Im > 0)."""
+
+    kind: str  # "suspension" or "tyre"
+    eigenvalue: complex  # lambda [1/s]
+    frequency_hz: float  # |Im lambda| / 2 pi [Hz]
+    damping_ratio: float  # -Re lambda / |lambda| [-]
+    amplitude_ratio: float  # eta = |psi_a| / |y_a| [rad/m]
+    phase_deg: float  # xi [deg], positive: yaw leads lateral
+    participation: float  # share of the suspension states in the mode [-]
+    vector: np.ndarray = dataclasses.field(repr=False, compare=False)  # right eigenvector
+
+    def as_dict(self) -> dict:
+        """The contract's JSON fields of a mode."""
+        return {
+            "kind": self.kind,
+            "eigenvalue": [self.eigenvalue.real, self.eigenvalue.imag],
+            "frequency_hz": self.frequency_hz,
+            "damping_ratio": self.damping_ratio,
+            "amplitude_ratio": self.amplitude_ratio,
+            "phase_deg": self.phase_deg,
+        }
+
+
+@dataclasses.dataclass(frozen=True)
+class ModalAnalysis:
+    """Eigenvalues (sorted by real part, largest first) and modes of a state matrix."""
+
+    state_names: tuple[str, ...]
+    eigenvalues: np.ndarray
+    modes: list[Mode]
+
+    @property
+    def max_real(self) -> float:
+        """Largest real part [1/s]: positive means unstable."""
+        return float(np.max(self.eigenvalues.real))
+
+    @property
+    def stable(self) -> bool:
+        """Asymptotically stable: every eigenvalue strictly in the left half plane."""
+        return self.max_real < 0.0
+
+    @property
+    def monotonically_unstable(self) -> bool:
+        """Unstable through a real eigenvalue: the wheel steers to one side (thesis sec. 4.5)."""
+        real = self.eigenvalues[np.abs(self.eigenvalues.imag) <= _oscillation_floor(self)]
+        return bool(real.size) and float(np.max(real.real)) > 0.0
+
+    def suspension_modes(self) -> list[Mode]:
+        """The (at most two) suspension modes, by increasing frequency."""
+        return [m for m in self.modes if m.kind == "suspension"]
+
+
+def _oscillation_floor(analysis: ModalAnalysis) -> float:
+    return _REAL_TOLERANCE * max(1.0, float(np.max(np.abs(analysis.eigenvalues))))
+
+
+def modal_analysis(a_matrix: np.ndarray, state_names: tuple[str, ...]) -> ModalAnalysis:
+    """Eigen-decompose ``a_matrix`` and classify its oscillatory modes."""
+    values, left, right = scipy.linalg.eig(a_matrix, left=True, right=True)
+    order = np.lexsort((values.imag, -values.real))
+    values, left, right = values[order], left[:, order], right[:, order]
+    suspension = [state_names.index(s) for s in SUSPENSION_STATES if s in state_names]
+    y_index, psi_index = state_names.index("y_a"), state_names.index("psi_a")
+    floor = _REAL_TOLERANCE * max(1.0, float(np.max(np.abs(values))))
+    modes = []
+    for i, value in enumerate(values):
+        if value.imag <= floor:
+            continue
+        weight = np.abs(left[:, i].conj() * right[:, i])
+        vector = right[:, i]
+        ratio = vector[psi_index] / vector[y_index]
+        modes.append(Mode(
+            kind="tyre",
+            eigenvalue=complex(value),
+            frequency_hz=float(value.imag / (2.0 * np.pi)),
+            damping_ratio=float(-value.real / abs(value)),
+            amplitude_ratio=float(abs(ratio)),
+            phase_deg=_phase_deg(ratio),
+            participation=float(weight[suspension].sum() / weight.sum()),
+            vector=vector,
+        ))
+    by_participation = sorted(modes, key=lambda m: -m.participation)[:2]
+    modes = [dataclasses.replace(m, kind="suspension") if m in by_participation else m
+             for m in modes]
+    modes.sort(key=lambda m: (m.kind != "suspension", m.frequency_hz))
+    return ModalAnalysis(tuple(state_names), values, modes)
+
+
+def _phase_deg(ratio: complex) -> float:
+    """Phase of psi_a relative to y_a [deg] in (-180, 180]."""
+    phase = float(np.degrees(np.angle(ratio)))
+    return 180.0 if phase <= -180.0 else phase

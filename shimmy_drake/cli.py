@@ -1,0 +1,135 @@
+"""The ``shimmy-drake`` command (design: command-line contract).
+
+Every error in the user's input ends the command with exit code 2 and one line on stderr
+naming the file or option, the key, the value and the rule; never a traceback.
+"""
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from shimmy_drake.errors import ShimmyError
+from shimmy_drake.parameters import System, builtin_systems, load_system, with_values
+from shimmy_drake.tyres import tyre_names
+
+
+def _system_options(parser: argparse.ArgumentParser, *, speed: bool = True) -> None:
+    parser.add_argument(
+        "--system", default="passenger_car",
+        help=f"built-in system ({', '.join(builtin_systems())}) or path to a YAML file "
+             "(default: passenger_car)",
+    )
+    parser.add_argument(
+        "--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+        help="override a parameter, e.g. --set axle.caster_deg=3.5 (may repeat)",
+    )
+    if speed:
+        parser.add_argument("--speed", help="forward speed V [m/s] (default: the system's)")
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="shimmy-drake",
+        description="Shimmy stability of steered wheels with dynamic tyre models, on Drake.",
+    )
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    modes = commands.add_parser("modes", help="eigenvalues and modes at one speed")
+    _system_options(modes)
+    modes.add_argument("--tyre", required=True, choices=tyre_names(), help="tyre model")
+    modes.add_argument("--json", action="store_true", help="print one JSON document")
+
+    analyze = commands.add_parser(
+        "analyze", help="the main job: modes and speed sweeps of every tyre model, as a report"
+    )
+    _system_options(analyze, speed=False)
+    analyze.add_argument("--tyre", action="append", choices=tyre_names(),
+                         help="tyre model (may repeat; default: all)")
+    analyze.add_argument("--speeds", default="1:40:79", metavar="START:STOP:N",
+                         help="speed range of the sweep [m/s] (default: 1:40:79)")
+    analyze.add_argument("--out", default="shimmy-out", type=Path,
+                         help="output folder (default: ./shimmy-out)")
+    return parser
+
+
+def _load(args: argparse.Namespace) -> System:
+    system = load_system(args.system, args.overrides)
+    if getattr(args, "speed", None) is not None:
+        system = with_values(system, {"speed": args.speed}, source=f"--speed {args.speed}")
+    return system
+
+
+def parse_range(text: str, option: str) -> np.ndarray:
+    """``START:STOP:N`` as N evenly spaced values."""
+    parts = text.split(":")
+    try:
+        start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
+        if len(parts) != 3 or count < 2:
+            raise ValueError
+    except (ValueError, IndexError) as error:
+        raise ShimmyError(
+            f"{option} '{text}': expected START:STOP:N with N >= 2, e.g. 1:40:79"
+        ) from error
+    return np.linspace(start, stop, count)
+
+
+def _modes(args: argparse.Namespace) -> int:
+    from shimmy_drake.analysis.sweep import modes_at
+    from shimmy_drake.diagrams import build_front_axle
+
+    system = _load(args)
+    analysis = modes_at(build_front_axle(system, args.tyre))
+    document = {
+        "system": system.name,
+        "tyre": args.tyre,
+        "speed": system.speed,
+        "states": list(analysis.state_names),
+        "eigenvalues": [[float(v.real), float(v.imag)] for v in analysis.eigenvalues],
+        "modes": [mode.as_dict() for mode in analysis.modes],
+        "stable": analysis.stable,
+    }
+    if args.json:
+        print(json.dumps(document, indent=2))
+        return 0
+    print(f"{system.name}, {args.tyre} tyre, V = {system.speed:g} m/s: "
+          f"{'stable' if analysis.stable else 'UNSTABLE'}")
+    print(f"{'kind':<11}{'eigenvalue [1/s]':>26}{'f [Hz]':>9}{'zeta [-]':>10}"
+          f"{'eta [rad/m]':>12}{'xi [deg]':>9}")
+    for mode in analysis.modes:
+        value = mode.eigenvalue
+        print(f"{mode.kind:<11}{value.real:>12.4f} {value.imag:+12.4f}j{mode.frequency_hz:>9.3f}"
+              f"{mode.damping_ratio:>10.4f}{mode.amplitude_ratio:>12.3f}{mode.phase_deg:>9.1f}")
+    real = [v for v in analysis.eigenvalues if abs(v.imag) == 0.0]
+    if real:
+        print("real eigenvalues [1/s]: " + ", ".join(f"{v.real:.4f}" for v in real))
+    return 0
+
+
+def _analyze(args: argparse.Namespace) -> int:
+    from shimmy_drake.report import analyze
+
+    system = _load(args)
+    speeds = parse_range(args.speeds, "--speeds")
+    if speeds.min() <= 0.0:
+        raise ShimmyError(f"--speeds '{args.speeds}': speeds must be positive (m/s)")
+    for path in analyze(system, args.out, args.tyre or tyre_names(), speeds):
+        print(path)
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``shimmy-drake`` console script."""
+    args = _parser().parse_args(argv)
+    try:
+        return {"modes": _modes, "analyze": _analyze}[args.command](args)
+    except ShimmyError as error:
+        print(f"shimmy-drake: error: {error}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,91 @@
+"""Derived quantities: wheel totals and the thesis's parameter corrections (eq. 2.40-2.44).
+
+All of them are computed here and only here, from a :class:`~shimmy_drake.parameters.System`.
+"""
+
+import dataclasses
+
+from shimmy_drake.parameters import System
+
+
+@dataclasses.dataclass(frozen=True)
+class SteeredBody:
+    """Mass properties of the body that turns about the steering axis.
+
+    For the straight tangent and Von Schlippe models the wheel is rigid and the steered body
+    is the whole wheel, rim plus belt (thesis sec. 4.5, 5.1: m_w = m_r + m_b, I_w = I_r + I_b,
+    as table 3.1's m_w = 9.30 = 1.66 + 7.64 kg shows); for the rigid ring it is the rim alone
+    (tables 4.1, 5.2), the belt being a state of the tyre model.
+    """
+
+    # Mass [kg].
+    mass: float
+    # Centre of gravity offset q behind the wheel centre [m] (thesis eq. 4.10: N = q + n).
+    cg_offset: float
+    # Moments of inertia about the centre of gravity [kg m^2]: yaw (z), camber (x), spin (y).
+    yaw_inertia: float
+    camber_inertia: float
+    spin_inertia: float
+
+
+def steered_body(system: System, *, include_belt: bool) -> SteeredBody:
+    """The steered body: rim plus belt when ``include_belt`` (rigid wheel), else the rim."""
+    rim, belt = system.rim, system.tyre.belt
+    share = 1.0 if include_belt else 0.0
+    return SteeredBody(
+        mass=rim.mass + share * belt.mass,
+        cg_offset=rim.cg_offset,
+        yaw_inertia=rim.yaw_inertia + share * belt.yaw_inertia,
+        camber_inertia=rim.camber_inertia + share * belt.camber_inertia,
+        spin_inertia=rim.spin_inertia + share * belt.spin_inertia,
+    )
+
+
+def total_yaw_stiffness(system: System) -> float:
+    """Yaw stiffness between rim and contact patch, c_psi,total [N m/rad] (eq. 2.41).
+
+    The rim-belt yaw spring c_bpsi and the residual belt-contact patch spring c_cpsi in series.
+    """
+    belt, patch = system.tyre.belt, system.tyre.contact_patch
+    return 1.0 / (1.0 / belt.yaw_stiffness + 1.0 / patch.yaw_stiffness)
+
+
+def total_lateral_stiffness(system: System) -> float:
+    """Lateral stiffness between rim and contact patch, c_y,total [N/m] (eq. 2.44).
+
+    Rim-belt lateral spring c_by, residual spring c_cy and the belt camber spring c_bgamma
+    seen at the contact, R below the wheel centre, in series: 1/c = 1/c_by + 1/c_cy + R^2/c_bgamma.
+    """
+    tyre = system.tyre
+    compliance = (
+        1.0 / tyre.belt.lateral_stiffness
+        + 1.0 / tyre.contact_patch.lateral_stiffness
+        + tyre.loaded_radius**2 / tyre.belt.camber_stiffness
+    )
+    return 1.0 / compliance
+
+
+def contact_cornering_stiffness(system: System) -> float:
+    """Cornering stiffness of the rigid ring contact patch, C_cFalpha [N/rad] (eq. 2.42).
+
+    C_cFalpha = C_Falpha / (1 - C_Falpha t_p / c_psi,total): the patch yaws less than the rim
+    under the aligning moment (eq. 2.40), so the patch needs a larger stiffness to give the
+    whole tyre its measured C_Falpha.
+    """
+    tyre = system.tyre
+    ratio = tyre.cornering_stiffness * tyre.pneumatic_trail / total_yaw_stiffness(system)
+    return tyre.cornering_stiffness / (1.0 - ratio)
+
+
+def relaxation_length(system: System) -> float:
+    """Relaxation length sigma [m] of the straight tangent and Von Schlippe models.
+
+    The file's ``tyre.relaxation_length`` when given; otherwise eq. 2.43,
+    sigma = sigma_c + C_Falpha / c_y,total, with sigma_c = a (the contact patch relaxation
+    length) and c_y,total from eq. 2.44. (Eq. 2.43 writes the second term with C_cFalpha and
+    the yaw compliance; by eq. 2.42 the two forms are equal.)
+    """
+    tyre = system.tyre
+    if tyre.relaxation_length is not None:
+        return tyre.relaxation_length
+    return tyre.half_contact_length + tyre.cornering_stiffness / total_lateral_stiffness(system)

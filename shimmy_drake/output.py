@@ -1,0 +1,50 @@
+"""Results written atomically: a file is either absent, the old one, or complete.
+
+Each writer writes a temporary file beside the target and renames it over the target, so an
+interrupted run never leaves a half-written report, CSV or figure behind.
+"""
+
+import contextlib
+import csv
+import io
+import os
+import tempfile
+from collections.abc import Iterable, Iterator, Sequence
+from pathlib import Path
+
+
+@contextlib.contextmanager
+def _atomic_path(path: Path) -> Iterator[Path]:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(handle)
+    try:
+        yield Path(temporary)
+        os.replace(temporary, path)
+    finally:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+
+
+def write_text(path: Path, text: str) -> Path:
+    """Write ``text`` to ``path`` atomically; returns the path."""
+    with _atomic_path(Path(path)) as temporary:
+        temporary.write_text(text)
+    return Path(path)
+
+
+def write_csv(path: Path, header: Sequence[str], rows: Iterable[Sequence]) -> Path:
+    """Write a CSV file with a header row atomically; returns the path."""
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(header)
+    writer.writerows(rows)
+    return write_text(path, buffer.getvalue())
+
+
+def save_figure(figure, path: Path) -> Path:
+    """Save a matplotlib figure atomically (format from the suffix); returns the path."""
+    path = Path(path)
+    with _atomic_path(path) as temporary:
+        figure.savefig(temporary, format=path.suffix.lstrip("."), dpi=120, bbox_inches="tight")
+    return path

@@ -1,0 +1,109 @@
+"""The interface every tyre model shares: ports, Context parameters, contact kinematics.
+
+Ports (design, thesis sec. 2.6):
+
+- input ``rim_motion`` = [y_r, psi_r, gamma_r, dy_r, dpsi_r, dgamma_r]: lateral position of the
+  wheel centre [m], yaw and camber of the rim [rad], and their rates, in the road frame that
+  moves with V along x (x forward, y left, z up; camber a right-handed rotation about x).
+- output ``rim_force`` = [F_y, M_x, M_z]: force [N] and moments [N m] the tyre exerts on the
+  rim at the wheel centre, road-frame axes, without the rim's own inertia (which belongs to
+  whatever carries the rim).
+
+The tyre's parameters, forward speed V included, are a numeric parameter vector in the
+Context, so that a sweep changes them without rebuilding the diagram.
+"""
+
+import dataclasses
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+from pydrake.systems.framework import BasicVector_, LeafSystem_
+
+from shimmy_drake.parameters import System
+
+RIM_MOTION = ("y_r", "psi_r", "gamma_r", "dy_r", "dpsi_r", "dgamma_r")
+RIM_FORCE = ("F_y", "M_x", "M_z")
+
+
+@dataclasses.dataclass(frozen=True)
+class ContactMotion:
+    """Motion of the contact centre of a rigid wheel (thesis eq. 2.46)."""
+
+    # Lateral position y_c = y_r + R gamma_r [m] and its rate [m/s].
+    y: Any
+    dy: Any
+    # Yaw angle psi_c = psi_r [rad] and its rate [rad/s].
+    psi: Any
+    dpsi: Any
+
+
+def rigid_wheel_contact(rim_motion: Sequence[Any], loaded_radius: Any) -> ContactMotion:
+    """Contact centre motion of a rigid wheel, R below the wheel centre (eq. 2.46).
+
+    With camber a right-handed rotation about x, the point R below the wheel centre moves
+    by +R gamma_r in y: y_c = y_r + R gamma_r, psi_c = psi_r.
+    """
+    y_r, psi_r, gamma_r, dy_r, dpsi_r, dgamma_r = rim_motion
+    return ContactMotion(
+        y=y_r + loaded_radius * gamma_r,
+        dy=dy_r + loaded_radius * dgamma_r,
+        psi=psi_r,
+        dpsi=dpsi_r,
+    )
+
+
+def contact_load_on_rim(lateral_force: Any, aligning_moment: Any, loaded_radius: Any) -> list:
+    """[F_y, M_x, M_z] at the wheel centre of a lateral force and aligning moment at the contact.
+
+    The force acts at the contact centre, r = (0, 0, -R) from the wheel centre, so
+    M_x = (r x F)_x = R F_y; the aligning moment is about the vertical axis.
+    """
+    return [lateral_force, loaded_radius * lateral_force, aligning_moment]
+
+
+class TyreSystem:
+    """Mixin for tyre ``LeafSystem``s: declares the shared ports and the parameter vector.
+
+    A subclass sets ``PARAMETERS`` (names of its Context parameters, in order), implements
+    ``parameter_values(system)`` (their values from a system file) and ``state_names``.
+    """
+
+    PARAMETERS: tuple[str, ...] = ()
+
+    @staticmethod
+    def parameter_values(system: System) -> list[float]:
+        raise NotImplementedError
+
+    @classmethod
+    def from_system(cls, system: System):
+        """The tyre model with its default Context parameters taken from ``system``."""
+        return cls(cls.parameter_values(system))
+
+    def _declare_tyre_interface(
+        self: LeafSystem_, T: type, defaults: Sequence[float], num_states: int,
+        calc_rim_force: Callable,
+    ) -> None:
+        if len(defaults) != len(self.PARAMETERS):
+            raise ValueError(f"expected {len(self.PARAMETERS)} parameters, got {len(defaults)}")
+        self._defaults = np.asarray(defaults, dtype=float)
+        self.DeclareNumericParameter(BasicVector_[T](self._defaults))
+        self.DeclareVectorInputPort("rim_motion", len(RIM_MOTION))
+        self.DeclareContinuousState(num_states)
+        self.DeclareVectorOutputPort(
+            "rim_force", len(RIM_FORCE), calc_rim_force,
+            prerequisites_of_calc={self.xc_ticket(), self.all_parameters_ticket()},
+        )
+
+    def parameters(self, context) -> dict[str, Any]:
+        """The tyre's Context parameters by name (``speed``, ``cornering_stiffness``, ...)."""
+        values = context.get_numeric_parameter(0).CopyToVector()
+        return dict(zip(self.PARAMETERS, values, strict=True))
+
+    def set_parameters(self, context, system: System) -> None:
+        """Write the parameters of ``system`` (speed included) into this tyre's Context."""
+        context.get_mutable_numeric_parameter(0).SetFromVector(self.parameter_values(system))
+
+    def set_speed(self, context, speed: float) -> None:
+        """Set the forward speed V [m/s] in the Context."""
+        context.get_mutable_numeric_parameter(0)[self.PARAMETERS.index("speed")] = speed

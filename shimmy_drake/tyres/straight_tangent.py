@@ -1,0 +1,68 @@
+"""Straight tangent tyre model (thesis sec. 2.3, eq. 2.13-2.15, with eq. 2.46)."""
+
+from pydrake.systems.framework import LeafSystem_
+from pydrake.systems.scalar_conversion import TemplateSystem
+
+from shimmy_drake.derived import relaxation_length
+from shimmy_drake.parameters import System
+from shimmy_drake.tyres.interface import TyreSystem, contact_load_on_rim, rigid_wheel_contact
+
+
+@TemplateSystem.define("StraightTangentTyre_")
+def StraightTangentTyre_(T):
+    class Impl(TyreSystem, LeafSystem_[T]):
+        """The contact line is the tangent at the leading contact point (thesis fig. 2.3).
+
+        State: the tyre deformation angle alpha' = v_1 / sigma [rad] (eq. 2.13), whose
+        relaxation follows from the string's leading point (eq. 2.4, 2.14)::
+
+            sigma d(alpha')/dt + V alpha' = V psi_c - dy_c/dt - a dpsi_c/dt
+            F_y = C_Falpha alpha',   M_z = C_Malpha alpha' = -t_p C_Falpha alpha'   (2.15)
+
+        with the contact centre of the rigid wheel, y_c = y_r + R gamma_r, psi_c = psi_r
+        (eq. 2.46). The lateral force acts at the contact centre, R below the wheel centre.
+        Context parameters: V [m/s], C_Falpha [N/rad], sigma [m], t_p [m], a [m], R [m].
+        """
+
+        PARAMETERS = (
+            "speed", "cornering_stiffness", "relaxation_length", "pneumatic_trail",
+            "half_contact_length", "loaded_radius",
+        )
+        state_names = ("alpha_prime",)
+        rigid_wheel = True
+
+        @staticmethod
+        def parameter_values(system: System) -> list[float]:
+            tyre = system.tyre
+            return [
+                system.speed, tyre.cornering_stiffness, relaxation_length(system),
+                tyre.pneumatic_trail, tyre.half_contact_length, tyre.loaded_radius,
+            ]
+
+        def _construct(self, parameters=None, converter=None):
+            LeafSystem_[T].__init__(self, converter)
+            self._declare_tyre_interface(T, parameters, 1, self._calc_rim_force)
+
+        def _construct_copy(self, other, converter=None):
+            Impl._construct(self, other._defaults, converter=converter)
+
+        def DoCalcTimeDerivatives(self, context, derivatives):
+            p = self.parameters(context)
+            contact = rigid_wheel_contact(self.get_input_port(0).Eval(context), p["loaded_radius"])
+            alpha = context.get_continuous_state_vector()[0]
+            V = p["speed"]
+            rate = (V * (contact.psi - alpha) - contact.dy
+                    - p["half_contact_length"] * contact.dpsi) / p["relaxation_length"]
+            derivatives.get_mutable_vector().SetAtIndex(0, rate)
+
+        def _calc_rim_force(self, context, output):
+            p = self.parameters(context)
+            alpha = context.get_continuous_state_vector()[0]
+            lateral_force = p["cornering_stiffness"] * alpha
+            moment = -p["pneumatic_trail"] * lateral_force
+            output.SetFromVector(contact_load_on_rim(lateral_force, moment, p["loaded_radius"]))
+
+    return Impl
+
+
+StraightTangentTyre = StraightTangentTyre_[None]

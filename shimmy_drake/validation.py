@@ -1,0 +1,139 @@
+"""Rules for parameter values, and the checks that name file, key, value and rule.
+
+The parameter dataclasses (:mod:`shimmy_drake.parameters`) carry a :class:`Rule` in each
+field's metadata. :func:`check_tree` reads the raw YAML of a file before it is loaded, so an
+unknown key, a missing key or a wrong type is reported by its dotted name rather than by the
+YAML loader's internals; :func:`check_value` checks one value against its rule.
+"""
+
+import dataclasses
+import enum
+import math
+import typing
+from typing import Any
+
+from pydrake.common.yaml import yaml_load
+
+from shimmy_drake.errors import ShimmyError
+
+
+class Rule(enum.Enum):
+    """What a parameter value must satisfy; the value is the sentence an error prints."""
+
+    POSITIVE = "must be a positive number"
+    NON_NEGATIVE = "must be zero or positive"
+    ANY = "must be a finite number"
+    CASTER = "must lie strictly between -89 and 89 degrees"
+    ORDER = "must be a whole number from 1 to 10"
+    TEXT = "must be a non-empty text"
+
+    def holds(self, value: Any) -> bool:
+        """Whether an already type-checked value satisfies the rule."""
+        if self is Rule.TEXT:
+            return bool(value.strip())
+        if self is Rule.ORDER:
+            return 1 <= value <= 10
+        if not math.isfinite(value):
+            return False
+        return {
+            Rule.POSITIVE: value > 0.0,
+            Rule.NON_NEGATIVE: value >= 0.0,
+            Rule.ANY: True,
+            Rule.CASTER: -89.0 < value < 89.0,
+        }[self]
+
+
+def _hints(cls: type) -> dict[str, Any]:
+    return typing.get_type_hints(cls)
+
+
+def _nested(cls: type, name: str) -> type | None:
+    hint = _hints(cls)[name]
+    return hint if dataclasses.is_dataclass(hint) else None
+
+
+def _describe(field: dataclasses.Field) -> str:
+    symbol, unit = field.metadata.get("symbol"), field.metadata.get("unit")
+    return f" ({symbol}, {unit})" if symbol and unit else ""
+
+
+def check_tree(text: str, cls: type, source: str) -> None:
+    """Check raw YAML text against the schema: unknown keys, missing keys, wrong types."""
+    try:
+        tree = yaml_load(data=text) if text.strip() else {}
+    except Exception as error:  # the YAML parser's own error, with its line number
+        raise ShimmyError(f"{source}: not valid YAML: {error}") from error
+    _check_mapping(tree, cls, source, "")
+
+
+def _check_mapping(tree: Any, cls: type, source: str, prefix: str) -> None:
+    where = f"section '{prefix[:-1]}'" if prefix else "the top level"
+    if not isinstance(tree, dict):
+        raise ShimmyError(f"{source}: {where} must be a mapping of keys to values, not {tree!r}")
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    for key in tree:
+        if key not in fields:
+            raise ShimmyError(
+                f"{source}: unknown key '{prefix}{key}'; the keys of {where} are: "
+                f"{', '.join(fields)}"
+            )
+    for name, field in fields.items():
+        key = prefix + name
+        nested = _nested(cls, name)
+        if name not in tree:
+            if field.metadata.get("required"):
+                raise ShimmyError(f"{source}: missing key '{key}'{_describe(field)}")
+            continue
+        if nested is not None:
+            _check_mapping(tree[name], nested, source, key + ".")
+        else:
+            check_value(key, tree[name], field, source)
+
+
+def check_value(key: str, value: Any, field: dataclasses.Field, source: str) -> Any:
+    """Convert ``value`` to the field's type and check its rule; returns the converted value.
+
+    A string given for a numeric field (as ``--set`` gives) is read as a number.
+    """
+    hint = field.type
+    expected = _scalar_type(hint)
+    if isinstance(value, str) and expected is not str:
+        value = _parse_scalar(value)
+    if value is None and _allows_none(hint):
+        return None
+    value = _convert(key, value, expected, field, source)
+    rule: Rule = field.metadata["rule"]
+    if not rule.holds(value):
+        raise ShimmyError(f"{source}: key '{key}' = {value!r}{_describe(field)}: {rule.value}")
+    return value
+
+
+def _parse_scalar(text: str) -> Any:
+    """A number from text; YAML 1.1 reads ``1.40e6`` (no exponent sign) as a string."""
+    if text.strip() in ("", "~", "null", "None"):
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def _allows_none(hint: Any) -> bool:
+    return type(None) in typing.get_args(hint)
+
+
+def _scalar_type(hint: Any) -> type:
+    args = [a for a in typing.get_args(hint) if a is not type(None)]
+    return args[0] if args else hint
+
+
+def _convert(key: str, value: Any, expected: type, field: dataclasses.Field, source: str) -> Any:
+    numeric = isinstance(value, (int, float)) and not isinstance(value, bool)
+    if expected is float and numeric:
+        return float(value)
+    if expected is int and numeric and float(value).is_integer():
+        return int(value)
+    if expected is str and isinstance(value, str):
+        return value
+    kind = {float: "a number", int: "a whole number", str: "a text"}[expected]
+    raise ShimmyError(f"{source}: key '{key}' = {value!r}{_describe(field)}: must be {kind}")
