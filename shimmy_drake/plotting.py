@@ -33,7 +33,9 @@ def plot_speed_sweep(tracks: dict[str, ModeTracks], system_name: str) -> plt.Fig
     return figure
 
 
-def plot_eigenvalues(analyses: dict[str, ModalAnalysis], system_name: str, speed: float) -> plt.Figure:
+def plot_eigenvalues(
+    analyses: dict[str, ModalAnalysis], system_name: str, speed: float
+) -> plt.Figure:
     """Eigenvalues in the complex plane: real part [1/s] against frequency [Hz]."""
     figure, axis = plt.subplots(figsize=(8, 5))
     for colour, (tyre, analysis) in zip(_colours(), analyses.items(), strict=False):

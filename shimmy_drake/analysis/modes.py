@@ -3,11 +3,11 @@
 Conventions (thesis ch. 5, design): for each complex pair (taken with Im > 0) the frequency
 is |Im| / 2 pi [Hz], the damping ratio -Re / |lambda|, the amplitude ratio
 eta = |psi_a| / |y_a| [rad/m] from the right eigenvector, and the relative phase xi [deg] in
-(-180, 180], positive when the yaw motion leads the lateral motion. The two suspension
-modes are the complex pairs in which the suspension coordinates participate most; the rest
-are tyre modes. Participation uses the left and right eigenvectors (Perez-Arriaga's
-participation factors |w_ki v_ki|), which, unlike eigenvector magnitudes, do not depend on
-the units of the states.
+(-180, 180], positive when the yaw motion leads the lateral motion. The suspension modes
+are the (at most two) complex pairs in which the suspension coordinates participate most,
+and by at least 10 %; the rest are tyre modes. Participation uses the left and right
+eigenvectors (Perez-Arriaga's participation factors |w_ki v_ki|), which, unlike eigenvector
+magnitudes, do not depend on the units of the states.
 """
 
 import dataclasses
@@ -19,6 +19,8 @@ import scipy.linalg
 SUSPENSION_STATES = ("y_a", "psi_a", "dy_a", "dpsi_a")
 # Eigenvalues with |Im| below this fraction of |lambda| count as real (non-oscillatory).
 _REAL_TOLERANCE = 1e-9
+# A mode in which the suspension states take less than this share is never a suspension mode.
+_MIN_SUSPENSION_PARTICIPATION = 0.1
 
 
 @dataclasses.dataclass(frozen=True)
@@ -41,8 +43,8 @@ class Mode:
             "eigenvalue": [self.eigenvalue.real, self.eigenvalue.imag],
             "frequency_hz": self.frequency_hz,
             "damping_ratio": self.damping_ratio,
-            "amplitude_ratio": self.amplitude_ratio,
-            "phase_deg": self.phase_deg,
+            "amplitude_ratio": _finite_or_none(self.amplitude_ratio),
+            "phase_deg": _finite_or_none(self.phase_deg),
         }
 
 
@@ -67,7 +69,7 @@ class ModalAnalysis:
     @property
     def monotonically_unstable(self) -> bool:
         """Unstable through a real eigenvalue: the wheel steers to one side (thesis sec. 4.5)."""
-        real = self.eigenvalues[np.abs(self.eigenvalues.imag) <= _oscillation_floor(self)]
+        real = self.eigenvalues[np.abs(self.eigenvalues.imag) <= _real_floor(self.eigenvalues)]
         return bool(real.size) and float(np.max(real.real)) > 0.0
 
     def suspension_modes(self) -> list[Mode]:
@@ -75,8 +77,13 @@ class ModalAnalysis:
         return [m for m in self.modes if m.kind == "suspension"]
 
 
-def _oscillation_floor(analysis: ModalAnalysis) -> float:
-    return _REAL_TOLERANCE * max(1.0, float(np.max(np.abs(analysis.eigenvalues))))
+def _finite_or_none(value: float) -> float | None:
+    return value if np.isfinite(value) else None
+
+
+def _real_floor(values: np.ndarray) -> float:
+    """|Im| at or below which an eigenvalue counts as real."""
+    return _REAL_TOLERANCE * max(1.0, float(np.max(np.abs(values))))
 
 
 def modal_analysis(a_matrix: np.ndarray, state_names: tuple[str, ...]) -> ModalAnalysis:
@@ -86,14 +93,14 @@ def modal_analysis(a_matrix: np.ndarray, state_names: tuple[str, ...]) -> ModalA
     values, left, right = values[order], left[:, order], right[:, order]
     suspension = [state_names.index(s) for s in SUSPENSION_STATES if s in state_names]
     y_index, psi_index = state_names.index("y_a"), state_names.index("psi_a")
-    floor = _REAL_TOLERANCE * max(1.0, float(np.max(np.abs(values))))
+    floor = _real_floor(values)
     modes = []
     for i, value in enumerate(values):
         if value.imag <= floor:
             continue
         weight = np.abs(left[:, i].conj() * right[:, i])
         vector = right[:, i]
-        ratio = vector[psi_index] / vector[y_index]
+        ratio = _ratio(vector[psi_index], vector[y_index], np.linalg.norm(vector))
         modes.append(Mode(
             kind="tyre",
             eigenvalue=complex(value),
@@ -104,14 +111,24 @@ def modal_analysis(a_matrix: np.ndarray, state_names: tuple[str, ...]) -> ModalA
             participation=float(weight[suspension].sum() / weight.sum()),
             vector=vector,
         ))
-    by_participation = sorted(modes, key=lambda m: -m.participation)[:2]
+    coupled = [m for m in modes if m.participation >= _MIN_SUSPENSION_PARTICIPATION]
+    by_participation = sorted(coupled, key=lambda m: -m.participation)[:2]
     modes = [dataclasses.replace(m, kind="suspension") if m in by_participation else m
              for m in modes]
     modes.sort(key=lambda m: (m.kind != "suspension", m.frequency_hz))
     return ModalAnalysis(tuple(state_names), values, modes)
 
 
+def _ratio(psi: complex, y: complex, norm: float) -> complex:
+    """psi_a / y_a; NaN where the mode has (numerically) no lateral motion."""
+    if abs(y) <= 1e-12 * norm:
+        return complex(np.nan, np.nan)
+    return psi / y
+
+
 def _phase_deg(ratio: complex) -> float:
-    """Phase of psi_a relative to y_a [deg] in (-180, 180]."""
+    """Phase of psi_a relative to y_a [deg] in (-180, 180]; NaN where undefined."""
+    if np.isnan(ratio.real):
+        return float("nan")
     phase = float(np.degrees(np.angle(ratio)))
     return 180.0 if phase <= -180.0 else phase

@@ -41,8 +41,9 @@ def critical_speeds(model: FrontAxleModel, speeds: Sequence[float],
         return modal_analysis(state_matrix(model, context), model.state_names).max_real
 
     crossings = []
-    for (v0, a0), (v1, a1) in zip(zip(speeds, analyses), zip(speeds[1:], analyses[1:])):
-        if (a0.max_real < 0.0) != (a1.max_real < 0.0):
-            speed = scipy.optimize.brentq(max_real, v0, v1, xtol=1e-9, rtol=1e-12)
-            crossings.append((float(speed), a1.stable))
+    for i in range(len(speeds) - 1):
+        if analyses[i].stable != analyses[i + 1].stable:
+            speed = scipy.optimize.brentq(max_real, speeds[i], speeds[i + 1], xtol=1e-9,
+                                          rtol=1e-12)
+            crossings.append((float(speed), analyses[i + 1].stable))
     return crossings

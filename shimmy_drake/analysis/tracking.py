@@ -35,7 +35,9 @@ def modal_assurance(u: np.ndarray, v: np.ndarray) -> float:
     return float(abs(np.vdot(u, v)) ** 2 / (np.vdot(u, u).real * np.vdot(v, v).real))
 
 
-def track_suspension_modes(values: Sequence[float], analyses: Sequence[ModalAnalysis]) -> ModeTracks:
+def track_suspension_modes(
+    values: Sequence[float], analyses: Sequence[ModalAnalysis]
+) -> ModeTracks:
     """Follow the suspension modes of the first point through every later point."""
     tracked: list[Mode] = analyses[0].suspension_modes()
     rows = [tracked]

@@ -124,8 +124,10 @@ def add_front_axle(builder: DiagramBuilder, axle: Axle, body: SteeredBody) -> Fr
         damping=axle.lateral_damping,
     ))
     pose = steering_axis_pose(axle)
-    on_axle = plant.AddFrame(FixedOffsetFrame("steering_axis_on_axle", axle_body.body_frame(), pose))
-    on_wheel = plant.AddFrame(FixedOffsetFrame("steering_axis_on_wheel", wheel.body_frame(), pose))
+    on_axle = plant.AddFrame(
+        FixedOffsetFrame("steering_axis_on_axle", axle_body.body_frame(), pose))
+    on_wheel = plant.AddFrame(
+        FixedOffsetFrame("steering_axis_on_wheel", wheel.body_frame(), pose))
     steering = plant.AddJoint(RevoluteJoint(
         "psi_a", on_axle, on_wheel, [0.0, 0.0, 1.0], damping=axle.yaw_damping,
     ))

@@ -1,0 +1,60 @@
+"""Shared fixtures: the built-in systems and their front axle models."""
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy.optimize import linear_sum_assignment
+
+sys.path.insert(0, str(Path(__file__).parent))
+
+from closed_form import AxleSymbols  # noqa: E402
+
+from shimmy_drake.analysis.linearize import state_matrix  # noqa: E402
+from shimmy_drake.diagrams import FrontAxleModel, build_front_axle  # noqa: E402
+from shimmy_drake.parameters import System, load_system, with_values  # noqa: E402
+
+SYSTEMS = ("passenger_car", "truck")
+
+
+@pytest.fixture(scope="session", params=SYSTEMS)
+def straight_tangent_axle(request) -> FrontAxleModel:
+    """The front axle with the straight tangent tyre, built once per system."""
+    return build_front_axle(load_system(request.param), "straight_tangent")
+
+
+def drake_state_matrix(model: FrontAxleModel, values: dict) -> np.ndarray:
+    """A from Drake's linearization with ``values`` set in the Context (no rebuild)."""
+    system = with_values(model.system, values)
+    return state_matrix(model, model.create_context(system))
+
+
+def symbols(system: System) -> AxleSymbols:
+    """Thesis symbols of a system file for the straight tangent front axle: the steered
+    wheel is rim plus belt (m_w = m_r + m_b, I_wpsi = I_rpsi + I_bpsi; table 3.1 lists
+    m_w = 9.30 = 1.66 + 7.64 kg)."""
+    tyre, rim, axle = system.tyre, system.rim, system.axle
+    sigma = tyre.relaxation_length
+    if sigma is None:  # eq. 2.43-2.44, written out here
+        c_y_total = 1.0 / (1.0 / tyre.belt.lateral_stiffness
+                           + 1.0 / tyre.contact_patch.lateral_stiffness
+                           + tyre.loaded_radius**2 / tyre.belt.camber_stiffness)
+        sigma = tyre.half_contact_length + tyre.cornering_stiffness / c_y_total
+    return AxleSymbols(
+        m_a=axle.mass, m_w=rim.mass + tyre.belt.mass, I=rim.yaw_inertia + tyre.belt.yaw_inertia,
+        q=rim.cg_offset, n=axle.steering_axis_offset, eps=math.radians(axle.caster_deg),
+        R=tyre.loaded_radius, t_p=tyre.pneumatic_trail, C=tyre.cornering_stiffness,
+        a=tyre.half_contact_length, sigma=sigma, V=system.speed, c_y=axle.lateral_stiffness,
+        c_psi=axle.yaw_stiffness, k_y=axle.lateral_damping, k_psi=axle.yaw_damping,
+    )
+
+
+def assert_same_spectrum(actual: np.ndarray, expected: np.ndarray, rtol: float) -> None:
+    """The two sets of eigenvalues agree one to one, each within ``rtol`` of its modulus."""
+    assert actual.shape == expected.shape
+    cost = np.abs(actual[:, None] - expected[None, :])
+    rows, cols = linear_sum_assignment(cost)
+    error = cost[rows, cols] / np.maximum(np.abs(expected[cols]), 1e-300)
+    assert np.max(error) <= rtol, (actual, expected, error)

@@ -1,0 +1,99 @@
+"""The command line: the contract JSON of ``modes``, the report of ``analyze``, and errors
+that exit non-zero with one message on stderr and no traceback."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import jsonschema
+import numpy as np
+import pytest
+from closed_form import characteristic_coefficients
+from conftest import assert_same_spectrum, symbols
+
+from shimmy_drake.cli import main
+from shimmy_drake.parameters import SYSTEMS_DIR, load_system, with_values
+
+CONTRACT = Path(__file__).parent / "contract"
+SHARED_CONTRACT = Path(__file__).parents[2] / "shared" / "contract"
+
+
+def schema(name: str) -> dict:
+    return json.loads((CONTRACT / f"{name}.schema.json").read_text())
+
+
+def run(capsys, *argv: str) -> tuple[int, str, str]:
+    code = main(list(argv))
+    captured = capsys.readouterr()
+    return code, captured.out, captured.err
+
+
+def test_contract_copies_match_shared_contract():
+    if not SHARED_CONTRACT.is_dir():
+        pytest.skip("no ../shared/contract beside this checkout")
+    for path in SHARED_CONTRACT.glob("*.schema.json"):
+        assert json.loads(path.read_text()) == json.loads((CONTRACT / path.name).read_text())
+
+
+@pytest.mark.parametrize("system", ["passenger_car", "truck"])
+def test_modes_json_follows_contract_and_thesis_closed_form(capsys, system):
+    code, out, err = run(capsys, "modes", "--system", system, "--tyre", "straight_tangent",
+                         "--speed", "25", "--set", "axle.steering_axis_offset=0",
+                         "--set", "rim.cg_offset=0", "--json")
+    assert code == 0 and err == ""
+    document = json.loads(out)
+    jsonschema.validate(document, schema("modes"))
+    assert document["states"] == ["y_a", "psi_a", "dy_a", "dpsi_a", "alpha_prime"]
+    eigenvalues = np.array([complex(re, im) for re, im in document["eigenvalues"]])
+    assert list(eigenvalues.real) == sorted(eigenvalues.real, reverse=True)
+    s = symbols(with_values(load_system(system), {"axle.steering_axis_offset": 0.0,
+                                                  "rim.cg_offset": 0.0}))
+    assert_same_spectrum(eigenvalues, np.roots(characteristic_coefficients(s)), rtol=1e-9)
+    assert [m["kind"] for m in document["modes"]] == ["suspension", "suspension"]
+    assert document["stable"] == bool(np.max(eigenvalues.real) < 0)
+
+
+def test_modes_text_output(capsys):
+    code, out, _ = run(capsys, "modes", "--tyre", "straight_tangent")
+    assert code == 0 and "suspension" in out and "V = 25 m/s" in out
+
+
+def test_analyze_writes_report_figures_and_tables(capsys, tmp_path):
+    code, out, _ = run(capsys, "analyze", "--system", "truck", "--speeds", "5:30:6",
+                       "--out", str(tmp_path))
+    assert code == 0
+    written = {Path(line).name for line in out.split()}
+    assert written == {"report.md", "modes.csv", "speed_sweep.csv", "speed_sweep.png",
+                       "eigenvalues.png"}
+    report = (tmp_path / "report.md").read_text()
+    assert "straight tangent" in report and "Critical speeds" in report
+    rows = (tmp_path / "speed_sweep.csv").read_text().splitlines()
+    assert len(rows) == 1 + 6 * 2  # header + speeds x two suspension modes
+    assert (tmp_path / "speed_sweep.png").read_bytes()[:4] == b"\x89PNG"
+    assert not list(tmp_path.glob(".*.tmp"))  # atomic writes leave no temporaries
+
+
+@pytest.mark.parametrize(("argv", "words"), [
+    (["modes", "--tyre", "straight_tangent", "--set", "axle.mass=-1"], "'axle.mass' = -1.0"),
+    (["modes", "--tyre", "straight_tangent", "--speed", "0"], "'speed' = 0.0"),
+    (["modes", "--tyre", "straight_tangent", "--system", "nowhere.yaml"], "nowhere.yaml"),
+    (["analyze", "--speeds", "1:40"], "START:STOP:N"),
+])
+def test_errors_exit_non_zero_with_message(capsys, argv, words):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == ""
+    assert err.startswith("shimmy-drake: error:") and words in err
+
+
+def test_console_error_has_no_traceback(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    text = (SYSTEMS_DIR / "passenger_car.yaml").read_text()
+    bad.write_text(text.replace("speed: 25.0", "speed: -1", 1))
+    result = subprocess.run(
+        [sys.executable, "-m", "shimmy_drake.cli", "modes", "--tyre", "straight_tangent",
+         "--system", str(bad)], capture_output=True, text=True, check=False,
+    )
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr
+    assert str(bad) in result.stderr and "'speed' = -1.0" in result.stderr
