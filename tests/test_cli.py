@@ -67,9 +67,10 @@ def test_analyze_writes_report_figures_and_tables(capsys, tmp_path):
     assert written == {"report.md", "modes.csv", "speed_sweep.csv", "speed_sweep.png",
                        "eigenvalues.png"}
     report = (tmp_path / "report.md").read_text()
-    assert "straight tangent" in report and "Critical speeds" in report
+    assert all(label in report for label in ("straight tangent", "von schlippe", "rigid ring"))
+    assert "Critical speeds" in report
     rows = (tmp_path / "speed_sweep.csv").read_text().splitlines()
-    assert len(rows) == 1 + 6 * 2  # header + speeds x two suspension modes
+    assert len(rows) == 1 + 3 * 6 * 2  # header + tyre models x speeds x suspension modes
     assert (tmp_path / "speed_sweep.png").read_bytes()[:4] == b"\x89PNG"
     assert not list(tmp_path.glob(".*.tmp"))  # atomic writes leave no temporaries
 

@@ -2,11 +2,15 @@
 
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.tyres.interface import RIM_FORCE, RIM_MOTION, TyreSystem
+from shimmy_drake.tyres.rigid_ring import RigidRingTyre, RigidRingTyre_
 from shimmy_drake.tyres.straight_tangent import StraightTangentTyre, StraightTangentTyre_
+from shimmy_drake.tyres.von_schlippe import VonSchlippeTyre, VonSchlippeTyre_
 
 # Tyre models by their command-line name.
 TYRE_MODELS: dict[str, type] = {
     "straight_tangent": StraightTangentTyre,
+    "von_schlippe": VonSchlippeTyre,
+    "rigid_ring": RigidRingTyre,
 }
 
 
@@ -28,6 +32,7 @@ def tyre_class(name: str) -> type:
 
 
 __all__ = [
-    "RIM_FORCE", "RIM_MOTION", "TYRE_MODELS", "StraightTangentTyre", "StraightTangentTyre_",
-    "TyreSystem", "tyre_class", "tyre_label", "tyre_names",
+    "RIM_FORCE", "RIM_MOTION", "TYRE_MODELS", "RigidRingTyre", "RigidRingTyre_",
+    "StraightTangentTyre", "StraightTangentTyre_", "TyreSystem", "VonSchlippeTyre",
+    "VonSchlippeTyre_", "tyre_class", "tyre_label", "tyre_names",
 ]

@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 from pydrake.systems.framework import BasicVector_, LeafSystem_
 
+from shimmy_drake.derived import relaxation_length
 from shimmy_drake.parameters import System
 
 RIM_MOTION = ("y_r", "psi_r", "gamma_r", "dy_r", "dpsi_r", "dgamma_r")
@@ -62,6 +63,22 @@ def contact_load_on_rim(lateral_force: Any, aligning_moment: Any, loaded_radius:
     return [lateral_force, loaded_radius * lateral_force, aligning_moment]
 
 
+# Context parameters of the string models (straight tangent, Von Schlippe), in order.
+STRING_PARAMETERS = (
+    "speed", "cornering_stiffness", "relaxation_length", "pneumatic_trail",
+    "half_contact_length", "loaded_radius",
+)
+
+
+def string_parameter_values(system: System) -> list[float]:
+    """Values of :data:`STRING_PARAMETERS`: V, C_Falpha, sigma (eq. 2.43 when absent), t_p, a, R."""
+    tyre = system.tyre
+    return [
+        system.speed, tyre.cornering_stiffness, relaxation_length(system),
+        tyre.pneumatic_trail, tyre.half_contact_length, tyre.loaded_radius,
+    ]
+
+
 class TyreSystem:
     """Mixin for tyre ``LeafSystem``s: declares the shared ports and the parameter vector.
 
@@ -82,7 +99,7 @@ class TyreSystem:
 
     def _declare_tyre_interface(
         self: LeafSystem_, T: type, defaults: Sequence[float], num_states: int,
-        calc_rim_force: Callable,
+        calc_rim_force: Callable, feedthrough: bool = False,
     ) -> None:
         if len(defaults) != len(self.PARAMETERS):
             raise ValueError(f"expected {len(self.PARAMETERS)} parameters, got {len(defaults)}")
@@ -90,9 +107,11 @@ class TyreSystem:
         self.DeclareNumericParameter(BasicVector_[T](self._defaults))
         self.DeclareVectorInputPort("rim_motion", len(RIM_MOTION))
         self.DeclareContinuousState(num_states)
+        prerequisites = {self.xc_ticket(), self.all_parameters_ticket()}
+        if feedthrough:
+            prerequisites.add(self.all_input_ports_ticket())
         self.DeclareVectorOutputPort(
-            "rim_force", len(RIM_FORCE), calc_rim_force,
-            prerequisites_of_calc={self.xc_ticket(), self.all_parameters_ticket()},
+            "rim_force", len(RIM_FORCE), calc_rim_force, prerequisites_of_calc=prerequisites,
         )
 
     def parameters(self, context) -> dict[str, Any]:

@@ -3,9 +3,13 @@
 from pydrake.systems.framework import LeafSystem_
 from pydrake.systems.scalar_conversion import TemplateSystem
 
-from shimmy_drake.derived import relaxation_length
-from shimmy_drake.parameters import System
-from shimmy_drake.tyres.interface import TyreSystem, contact_load_on_rim, rigid_wheel_contact
+from shimmy_drake.tyres.interface import (
+    STRING_PARAMETERS,
+    TyreSystem,
+    contact_load_on_rim,
+    rigid_wheel_contact,
+    string_parameter_values,
+)
 
 
 @TemplateSystem.define("StraightTangentTyre_")
@@ -24,20 +28,10 @@ def StraightTangentTyre_(T):
         Context parameters: V [m/s], C_Falpha [N/rad], sigma [m], t_p [m], a [m], R [m].
         """
 
-        PARAMETERS = (
-            "speed", "cornering_stiffness", "relaxation_length", "pneumatic_trail",
-            "half_contact_length", "loaded_radius",
-        )
+        PARAMETERS = STRING_PARAMETERS
+        parameter_values = staticmethod(string_parameter_values)
         state_names = ("alpha_prime",)
         rigid_wheel = True
-
-        @staticmethod
-        def parameter_values(system: System) -> list[float]:
-            tyre = system.tyre
-            return [
-                system.speed, tyre.cornering_stiffness, relaxation_length(system),
-                tyre.pneumatic_trail, tyre.half_contact_length, tyre.loaded_radius,
-            ]
 
         def _construct(self, parameters=None, converter=None):
             LeafSystem_[T].__init__(self, converter)
