@@ -98,3 +98,17 @@ def test_console_error_has_no_traceback(tmp_path):
     assert result.returncode == 2
     assert "Traceback" not in result.stderr
     assert str(bad) in result.stderr and "'speed' = -1.0" in result.stderr
+
+
+@pytest.mark.parametrize("system", ["passenger_car", "truck"])
+@pytest.mark.parametrize(("tyre", "num_states"), [("von_schlippe", 7), ("rigid_ring", 20)])
+def test_modes_json_of_every_tyre_model(capsys, system, tyre, num_states):
+    code, out, _ = run(capsys, "modes", "--system", system, "--tyre", tyre, "--speed", "25",
+                       "--json")
+    assert code == 0
+    document = json.loads(out)
+    jsonschema.validate(document, schema("modes"))
+    assert len(document["states"]) == len(document["eigenvalues"]) == num_states
+    kinds = [m["kind"] for m in document["modes"]]
+    assert kinds.count("suspension") == 2 and "tyre" in kinds
+    assert document["stable"] == (max(re for re, _ in document["eigenvalues"]) < 0)
