@@ -53,7 +53,36 @@ def _parser() -> argparse.ArgumentParser:
                          help="speed range of the sweep [m/s] (default: 1:40:79)")
     analyze.add_argument("--out", default="shimmy-out", type=Path,
                          help="output folder (default: ./shimmy-out)")
+    _rig_parsers(commands)
     return parser
+
+
+def _rig_parsers(commands) -> None:
+    from shimmy_drake.rig import INPUTS
+
+    step = commands.add_parser("step", help="tyre rig: step responses (thesis figs 3.1-3.4)")
+    bode = commands.add_parser("bode", help="tyre rig: frequency responses (figs 3.6-3.11)")
+    for parser in (step, bode):
+        _system_options(parser, speed=False)
+        parser.set_defaults(system="passenger_car_tyre")
+        parser.add_argument("--tyre", action="append", choices=tyre_names(),
+                            help="tyre model (may repeat; default: all; one with --json)")
+        parser.add_argument("--input", required=True, choices=INPUTS, help="rig input")
+        parser.add_argument("--json", action="store_true", help="print one JSON document")
+        parser.add_argument("--out", default="shimmy-out", type=Path,
+                            help="output folder (default: ./shimmy-out)")
+    step.add_argument("--speed", type=float, default=0.05,
+                      help="forward speed V [m/s] (default: 0.05, as the thesis)")
+    step.add_argument("--amplitude", type=float, default=1.0,
+                      help="step size: deg for side_slip and yaw, deg/m for turn_slip "
+                           "(default: 1)")
+    step.add_argument("--distance", type=float, default=2.0,
+                      help="travelled distance to simulate [m] (default: 2)")
+    step.add_argument("--samples", type=int, default=2001, help="output points (default 2001)")
+    bode.add_argument("--speed", default="6.944,16.389,25.556", metavar="V[,V...]",
+                      help="forward speed(s) [m/s] (default: 25, 59 and 92 km/h)")
+    bode.add_argument("--frequency", default="0.1:100:300", metavar="START:STOP:N",
+                      help="frequency grid [Hz], log spaced (default: 0.1:100:300)")
 
 
 def _load(args: argparse.Namespace) -> System:
@@ -121,11 +150,76 @@ def _analyze(args: argparse.Namespace) -> int:
     return 0
 
 
+def _one_tyre_for_json(args: argparse.Namespace) -> list[str]:
+    tyres = args.tyre or tyre_names()
+    if args.json and len(tyres) != 1:
+        raise ShimmyError("--json prints one tyre model's response: give exactly one --tyre")
+    return tyres
+
+
+def _positive(value: float, option: str, unit: str) -> float:
+    if not value > 0.0:
+        raise ShimmyError(f"{option} {value:g}: must be positive ({unit})")
+    return value
+
+
+def _step(args: argparse.Namespace) -> int:
+    from shimmy_drake.rig_jobs import step_document, step_responses, write_steps
+
+    system = load_system(args.system, args.overrides)
+    tyres = _one_tyre_for_json(args)
+    speed = _positive(args.speed, "--speed", "m/s")
+    distance = _positive(args.distance, "--distance", "m")
+    if args.samples < 2:
+        raise ShimmyError(f"--samples {args.samples}: must be at least 2")
+    amplitude = np.radians(args.amplitude)  # rad, or 1/m from deg/m for turn slip
+    responses = step_responses(system, tyres, args.input, amplitude=amplitude, speed=speed,
+                               distance=distance, samples=args.samples)
+    if args.json:
+        print(json.dumps(step_document(responses[0])))
+        return 0
+    for path in write_steps(responses, system, args.out):
+        print(path)
+    return 0
+
+
+def _bode(args: argparse.Namespace) -> int:
+    from shimmy_drake.rig_jobs import bode_document, bode_responses, write_bode
+
+    system = load_system(args.system, args.overrides)
+    tyres = _one_tyre_for_json(args)
+    speeds = _speeds(args.speed)
+    start, stop, count = parse_range(args.frequency, "--frequency")[[0, -1]].tolist() + [
+        len(parse_range(args.frequency, "--frequency"))]
+    if start <= 0.0 or stop <= start:
+        raise ShimmyError(f"--frequency '{args.frequency}': need 0 < START < STOP (Hz)")
+    frequency_hz = np.geomspace(start, stop, count)
+    if args.json:
+        if len(speeds) != 1:
+            raise ShimmyError("--json prints the response at one speed: give one --speed")
+        responses, _ = bode_responses(system, tyres, args.input, speeds[0], frequency_hz)
+        print(json.dumps(bode_document(responses[0])))
+        return 0
+    by_speed = {v: bode_responses(system, tyres, args.input, v, frequency_hz) for v in speeds}
+    for path in write_bode(by_speed, system, args.out):
+        print(path)
+    return 0
+
+
+def _speeds(text: str) -> list[float]:
+    try:
+        speeds = [float(v) for v in text.split(",")]
+    except ValueError as error:
+        raise ShimmyError(f"--speed '{text}': expected V[,V...] in m/s") from error
+    return [_positive(v, "--speed", "m/s") for v in speeds]
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``shimmy-drake`` console script."""
     args = _parser().parse_args(argv)
     try:
-        return {"modes": _modes, "analyze": _analyze}[args.command](args)
+        commands = {"modes": _modes, "analyze": _analyze, "step": _step, "bode": _bode}
+        return commands[args.command](args)
     except ShimmyError as error:
         print(f"shimmy-drake: error: {error}", file=sys.stderr)
         return 2

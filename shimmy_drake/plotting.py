@@ -54,3 +54,67 @@ def plot_eigenvalues(
 
 def _colours() -> list[str]:
     return plt.rcParams["axes.prop_cycle"].by_key()["color"]
+
+
+_RIG_INPUT_TEXT = {"side_slip": "side slip", "yaw": "yaw", "turn_slip": "turn slip"}
+_LOAD_LABELS = {"Fy": "lateral force F_y [N]", "Mx": "overturning moment M_x [N m]",
+                "Mz": "self aligning moment M_z [N m]"}
+_PER_INPUT = {"side_slip": "rad", "yaw": "rad", "turn_slip": "1/m"}
+
+
+def plot_step_responses(responses: list, system_name: str) -> plt.Figure:
+    """F_y and M_z against travelled distance after a step (thesis figs 3.1, 3.3, 3.4)."""
+    from shimmy_drake.analysis.rig_response import OUTPUTS
+
+    first = responses[0]
+    amount = (f"{np.degrees(first.amplitude):g} deg" if first.input != "turn_slip"
+              else f"{first.amplitude:g} 1/m")
+    figure, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 7))
+    for colour, response in zip(_colours(), responses, strict=False):
+        for axis, key in zip(axes, ("Fy", "Mz"), strict=True):
+            axis.plot(response.distance, response.loads[OUTPUTS.index(key)], color=colour,
+                      label=tyre_label(response.tyre))
+    for axis, key in zip(axes, ("Fy", "Mz"), strict=True):
+        axis.set_ylabel(_LOAD_LABELS[key])
+        axis.grid(True, alpha=0.3)
+        axis.axhline(0.0, color="black", linewidth=0.6)
+    axes[-1].set_xlabel("travelled distance s = V t [m]")
+    axes[0].set_title(f"{system_name}\nstep of {amount} in {_RIG_INPUT_TEXT[first.input]}, "
+                      f"V = {first.speed:g} m/s")
+    axes[0].legend(fontsize="small")
+    return figure
+
+
+def plot_bode(responses: list, system_name: str, exact=None) -> plt.Figure:
+    """Magnitude and phase of F_y, M_z and M_x per unit input (thesis figs 3.6-3.11); the
+    exact Von Schlippe delay, when given, dashed."""
+    from shimmy_drake.analysis.rig_response import OUTPUTS
+
+    first = responses[0]
+    unit = _PER_INPUT[first.input]
+    figure, axes = plt.subplots(2, 3, sharex=True, figsize=(14, 7))
+    curves = [(r, tyre_label(r.tyre), "-") for r in responses]
+    if exact is not None:
+        curves.append((exact, "von schlippe, exact delay", "--"))
+    colours = dict(zip([r.tyre for r in responses], _colours(), strict=False))
+    for response, label, style in curves:
+        magnitude, phase = response.magnitude(), response.phase_deg()
+        for column, key in enumerate(("Fy", "Mz", "Mx")):
+            row = OUTPUTS.index(key)
+            style_kw = dict(color=colours.get(response.tyre, "black"), linestyle=style,
+                            label=label)
+            axes[0, column].loglog(response.frequency_hz, magnitude[row], **style_kw)
+            axes[1, column].semilogx(response.frequency_hz, phase[row], **style_kw)
+    for column, key in enumerate(("Fy", "Mz", "Mx")):
+        force_unit = "N" if key == "Fy" else "N m"
+        axes[0, column].set_title(_LOAD_LABELS[key].split(" [")[0])
+        axes[0, column].set_ylabel(f"|{key[0]}_{key[1]}| [{force_unit}/{unit}]")
+        axes[1, column].set_ylabel("phase [deg]")
+        axes[1, column].set_xlabel("frequency [Hz]")
+        for row in range(2):
+            axes[row, column].grid(True, which="both", alpha=0.3)
+    axes[0, 0].legend(fontsize="small")
+    figure.suptitle(f"{system_name}: {_RIG_INPUT_TEXT[first.input]} input, "
+                    f"V = {first.speed:g} m/s ({first.speed * 3.6:.0f} km/h)")
+    figure.tight_layout()
+    return figure

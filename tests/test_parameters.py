@@ -37,7 +37,7 @@ def edited(old: str, new: str) -> str:
 
 
 def test_builtin_systems_load_with_table_values():
-    assert builtin_systems() == ["passenger_car", "truck"]
+    assert builtin_systems() == ["passenger_car", "passenger_car_tyre", "truck"]
     car, truck = load_system("passenger_car"), load_system("truck")
     assert car.axle.caster_deg == 6.46 and car.axle.yaw_stiffness == 1.91e4  # table 4.1
     assert car.tyre.cornering_stiffness == 6.7e4 and car.tyre.belt.mass == 7.64  # table 3.1
@@ -124,7 +124,7 @@ def test_bad_override_names_option_key_value_and_rule():
 
 
 def test_unknown_system_lists_the_builtin_ones():
-    with pytest.raises(ShimmyError, match="passenger_car, truck"):
+    with pytest.raises(ShimmyError, match="passenger_car, passenger_car_tyre, truck"):
         load_system("bicycle")
 
 

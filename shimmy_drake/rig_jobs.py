@@ -1,0 +1,94 @@
+"""The rig commands, ``shimmy-drake step`` and ``shimmy-drake bode``: responses of one or
+more tyre models, as JSON, or as PNG and CSV files."""
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from shimmy_drake.analysis.rig_response import (
+    OUTPUTS,
+    FrequencyResponse,
+    StepResponse,
+    frequency_response,
+    step_response,
+)
+from shimmy_drake.output import save_figure, write_csv
+from shimmy_drake.parameters import System
+from shimmy_drake.plotting import plot_bode, plot_step_responses
+
+# Thesis speeds of the frequency responses: 25, 59 and 92 km/h (figs 3.7-3.9) [m/s].
+THESIS_BODE_SPEEDS = (25 / 3.6, 59 / 3.6, 92 / 3.6)
+# Speed of the step responses, 5 cm/s as in the measurements (sec. 3.2) [m/s].
+THESIS_STEP_SPEED = 0.05
+
+
+def step_document(response: StepResponse) -> dict:
+    """The contract JSON of ``step --json``."""
+    loads = {key: response.loads[i].tolist() for i, key in enumerate(OUTPUTS)}
+    return {"tyre": response.tyre, "input": response.input, "speed": response.speed,
+            "amplitude": response.amplitude,
+            "amplitude_unit": "1/m" if response.input == "turn_slip" else "rad",
+            "distance": response.distance.tolist(), **loads}
+
+
+def bode_document(response: FrequencyResponse) -> dict:
+    """The contract JSON of ``bode --json``."""
+    magnitude, phase = response.magnitude(), response.phase_deg()
+    loads = {key: {"magnitude": magnitude[i].tolist(), "phase_deg": phase[i].tolist()}
+             for i, key in enumerate(OUTPUTS)}
+    return {"tyre": response.tyre, "input": response.input, "speed": response.speed,
+            "frequency_hz": response.frequency_hz.tolist(), **loads}
+
+
+def step_responses(system: System, tyres: Sequence[str], input_name: str, *,
+                   amplitude: float, speed: float, distance: float,
+                   samples: int) -> list[StepResponse]:
+    return [step_response(system, tyre, input_name, amplitude=amplitude, speed=speed,
+                          distance=distance, samples=samples) for tyre in tyres]
+
+
+def write_steps(responses: list[StepResponse], system: System, out: Path) -> list[Path]:
+    """step_<input>.png (all tyre models on one figure) and step_<input>.csv."""
+    name = responses[0].input
+    rows = [[r.tyre, s, *r.loads[:, i]] for r in responses for i, s in enumerate(r.distance)]
+    paths = [write_csv(out / f"step_{name}.csv",
+                       ["tyre", "distance_m", "Fy_N", "Mx_Nm", "Mz_Nm"], rows)]
+    figure = plot_step_responses(responses, system.name)
+    paths.append(save_figure(figure, out / f"step_{name}.png"))
+    plt.close(figure)
+    return paths
+
+
+def bode_responses(system: System, tyres: Sequence[str], input_name: str, speed: float,
+                   frequency_hz: np.ndarray) -> tuple[list[FrequencyResponse], object]:
+    """Responses of each tyre model at one speed, and the exact-delay Von Schlippe one
+    (None when Von Schlippe is not among ``tyres``)."""
+    responses = [frequency_response(system, tyre, input_name, speed=speed,
+                                    frequency_hz=frequency_hz) for tyre in tyres]
+    exact = None
+    if "von_schlippe" in tyres:
+        exact = frequency_response(system, "von_schlippe", input_name, speed=speed,
+                                   frequency_hz=frequency_hz, exact_delay=True)
+    return responses, exact
+
+
+def write_bode(by_speed: dict, system: System, out: Path) -> list[Path]:
+    """bode_<input>_<km/h>kmh.png per speed and bode_<input>.csv for all."""
+    paths, rows = [], []
+    for speed, (responses, exact) in by_speed.items():
+        name = responses[0].input
+        figure = plot_bode(responses, system.name, exact)
+        paths.append(save_figure(figure, out / f"bode_{name}_{speed * 3.6:.0f}kmh.png"))
+        plt.close(figure)
+        for response in responses + ([exact] if exact is not None else []):
+            label = response.tyre + ("_exact_delay" if response is exact else "")
+            magnitude, phase = response.magnitude(), response.phase_deg()
+            for k, f in enumerate(response.frequency_hz):
+                rows.append([label, speed, f, *[v for i in range(3)
+                                                for v in (magnitude[i, k], phase[i, k])]])
+    header = ["tyre", "speed_m_s", "frequency_hz"] + [
+        f"{key}_{part}" for key in OUTPUTS for part in ("magnitude", "phase_deg")]
+    paths.append(write_csv(out / f"bode_{name}.csv", header, rows))
+    return paths
