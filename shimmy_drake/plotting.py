@@ -68,7 +68,7 @@ def plot_step_responses(responses: list, system_name: str) -> plt.Figure:
 
     first = responses[0]
     amount = (f"{np.degrees(first.amplitude):g} deg" if first.input != "turn_slip"
-              else f"{first.amplitude:g} 1/m")
+              else f"{first.amplitude:.4g} 1/m")
     figure, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 7))
     for colour, response in zip(_colours(), responses, strict=False):
         for axis, key in zip(axes, ("Fy", "Mz"), strict=True):
@@ -115,6 +115,34 @@ def plot_bode(responses: list, system_name: str, exact=None) -> plt.Figure:
             axes[row, column].grid(True, which="both", alpha=0.3)
     axes[0, 0].legend(fontsize="small")
     figure.suptitle(f"{system_name}: {_RIG_INPUT_TEXT[first.input]} input, "
-                    f"V = {first.speed:g} m/s ({first.speed * 3.6:.0f} km/h)")
+                    f"V = {first.speed:.2f} m/s ({first.speed * 3.6:.0f} km/h)")
+    figure.tight_layout()
+    return figure
+
+
+def plot_output_over_speeds(by_speed: dict, key: str, system_name: str) -> plt.Figure:
+    """One output (e.g. M_x, thesis fig. 3.11) of every tyre model, one column per speed."""
+    from shimmy_drake.analysis.rig_response import OUTPUTS
+
+    row = OUTPUTS.index(key)
+    speeds = list(by_speed)
+    figure, axes = plt.subplots(2, len(speeds), sharex=True, figsize=(5 * len(speeds), 7),
+                                squeeze=False)
+    for column, speed in enumerate(speeds):
+        for colour, response in zip(_colours(), by_speed[speed], strict=False):
+            style = dict(color=colour, label=tyre_label(response.tyre))
+            axes[0, column].loglog(response.frequency_hz, response.magnitude()[row], **style)
+            axes[1, column].semilogx(response.frequency_hz, response.phase_deg()[row], **style)
+        axes[0, column].set_title(f"V = {speed:.2f} m/s ({speed * 3.6:.0f} km/h)")
+        axes[1, column].set_xlabel("frequency [Hz]")
+        for r in range(2):
+            axes[r, column].grid(True, which="both", alpha=0.3)
+    first = by_speed[speeds[0]][0]
+    unit = "N" if key == "Fy" else "N m"
+    axes[0, 0].set_ylabel(f"|{key[0]}_{key[1]}| [{unit}/{_PER_INPUT[first.input]}]")
+    axes[1, 0].set_ylabel("phase [deg]")
+    axes[0, 0].legend(fontsize="small")
+    figure.suptitle(f"{system_name}: {_LOAD_LABELS[key].split(' [')[0]}, "
+                    f"{_RIG_INPUT_TEXT[first.input]} input")
     figure.tight_layout()
     return figure

@@ -112,3 +112,53 @@ def test_modes_json_of_every_tyre_model(capsys, system, tyre, num_states):
     kinds = [m["kind"] for m in document["modes"]]
     assert kinds.count("suspension") == 2 and "tyre" in kinds
     assert document["stable"] == (max(re for re, _ in document["eigenvalues"]) < 0)
+
+
+def test_step_json_follows_contract(capsys):
+    code, out, _ = run(capsys, "step", "--tyre", "von_schlippe", "--input", "side_slip",
+                       "--samples", "101", "--json")
+    assert code == 0
+    document = json.loads(out)
+    jsonschema.validate(document, schema("step"))
+    assert document["speed"] == 0.05 and document["amplitude"] == pytest.approx(np.radians(1))
+    assert len(document["distance"]) == len(document["Fy"]) == 101
+    assert document["distance"][-1] == pytest.approx(2.0)
+    assert document["Mz"][-1] < 0 < document["Fy"][-1]  # aligning moment opposes the force
+
+
+def test_bode_json_follows_contract(capsys):
+    code, out, _ = run(capsys, "bode", "--tyre", "rigid_ring", "--input", "yaw",
+                       "--speed", "25.56", "--frequency", "0.1:100:50", "--json")
+    assert code == 0
+    document = json.loads(out)
+    jsonschema.validate(document, schema("bode"))
+    frequency = np.array(document["frequency_hz"])
+    assert len(frequency) == 50 and frequency[0] == pytest.approx(0.1)
+    assert np.allclose(np.diff(np.log(frequency)), np.log(1000) / 49)  # log spaced
+
+
+def test_step_and_bode_write_figures_and_tables(capsys, tmp_path):
+    code, out, _ = run(capsys, "step", "--input", "turn_slip", "--samples", "21",
+                       "--distance", "0.5", "--out", str(tmp_path))
+    assert code == 0 and {Path(p).name for p in out.split()} == {"step_turn_slip.csv",
+                                                                 "step_turn_slip.png"}
+    code, out, _ = run(capsys, "bode", "--input", "side_slip", "--speed", "10,20",
+                       "--frequency", "1:10:5", "--out", str(tmp_path))
+    assert code == 0
+    assert {Path(p).name for p in out.split()} == {"bode_side_slip_36kmh.png",
+                                                   "bode_side_slip_72kmh.png",
+                                                   "bode_side_slip.csv"}
+    rows = (tmp_path / "bode_side_slip.csv").read_text().splitlines()
+    assert len(rows) == 1 + 2 * (3 + 1) * 5  # speeds x (models + exact delay) x frequencies
+
+
+@pytest.mark.parametrize(("argv", "words"), [
+    (["step", "--input", "yaw", "--json"], "exactly one --tyre"),
+    (["bode", "--input", "yaw", "--tyre", "rigid_ring", "--json"], "one --speed"),
+    (["bode", "--input", "yaw", "--speed", "-3"], "--speed -3: must be positive"),
+    (["step", "--input", "yaw", "--speed", "0"], "--speed 0: must be positive"),
+    (["bode", "--input", "yaw", "--frequency", "10:1:5"], "0 < START < STOP"),
+])
+def test_rig_errors(capsys, argv, words):
+    code, _, err = run(capsys, *argv)
+    assert code == 2 and words in err
