@@ -54,8 +54,25 @@ def _parser() -> argparse.ArgumentParser:
     analyze.add_argument("--out", default="shimmy-out", type=Path,
                          help="output folder (default: ./shimmy-out)")
     _rig_parsers(commands)
+    _sweep_parsers(commands)
     return parser
 
+
+def _sweep_parsers(commands) -> None:
+    mapping = commands.add_parser("map", help="stability map over two parameters")
+    _system_options(mapping, speed=False)
+    mapping.add_argument("--tyre", required=True, choices=tyre_names(), help="tyre model")
+    mapping.add_argument("--x", required=True, metavar="KEY=START:STOP:N",
+                         help="horizontal axis: a parameter key or speed")
+    mapping.add_argument("--y", required=True, metavar="KEY=START:STOP:N",
+                         help="vertical axis: a parameter key or speed")
+    mapping.add_argument("--speed", metavar="V[,V...]",
+                         help="forward speed(s) [m/s] (default: the system's)")
+    mapping.add_argument("--json", action="store_true", help="print one JSON document")
+    mapping.add_argument("--out", default="shimmy-out", type=Path,
+                         help="output folder (default: ./shimmy-out)")
+    mapping.add_argument("--resume", action="store_true",
+                         help="continue an interrupted map from its partial file in --out")
 
 def _rig_parsers(commands) -> None:
     from shimmy_drake.rig import INPUTS
@@ -206,6 +223,22 @@ def _bode(args: argparse.Namespace) -> int:
     return 0
 
 
+def _map(args: argparse.Namespace) -> int:
+    from shimmy_drake.sweep_jobs import parse_axis, run_map, write_map
+
+    system = load_system(args.system, args.overrides)
+    x, y = parse_axis(args.x, "--x", system), parse_axis(args.y, "--y", system)
+    speeds = None if args.speed is None else _speeds(args.speed)
+    result = run_map(system, args.tyre, x, y, speeds, out=None if args.json else args.out,
+                     resume=args.resume)
+    if args.json:
+        print(json.dumps(result.document()))
+        return 0
+    for path in write_map(result, system, args.out):
+        print(path)
+    return 0
+
+
 def _speeds(text: str) -> list[float]:
     try:
         speeds = [float(v) for v in text.split(",")]
@@ -218,11 +251,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``shimmy-drake`` console script."""
     args = _parser().parse_args(argv)
     try:
-        commands = {"modes": _modes, "analyze": _analyze, "step": _step, "bode": _bode}
+        commands = {"modes": _modes, "analyze": _analyze, "step": _step, "bode": _bode,
+                    "map": _map}
         return commands[args.command](args)
     except ShimmyError as error:
         print(f"shimmy-drake: error: {error}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # the reader of stdout went away (e.g. | head)
+        sys.stderr.close()
+        return 0
 
 
 if __name__ == "__main__":

@@ -48,3 +48,14 @@ def save_figure(figure, path: Path) -> Path:
     with _atomic_path(path) as temporary:
         figure.savefig(temporary, format=path.suffix.lstrip("."), dpi=120, bbox_inches="tight")
     return path
+
+
+def write_npz(path: Path, **arrays) -> Path:
+    """Write numpy arrays to an ``.npz`` file atomically; returns the path."""
+    import numpy as np
+
+    path = Path(path)
+    with _atomic_path(path) as temporary:
+        with open(temporary, "wb") as handle:
+            np.savez(handle, **arrays)
+    return path

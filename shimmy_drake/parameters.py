@@ -192,27 +192,44 @@ def load_system(system: str | Path = "passenger_car", overrides: Sequence[str] =
 
 
 def apply_overrides(system: System, overrides: Sequence[str]) -> System:
-    """Layer ``KEY=VALUE`` strings (``axle.caster_deg=3.5``) on top of a system."""
+    """Layer ``KEY=VALUE`` strings (``axle.caster_deg=3.5``) on top of a system with a second
+    ``yaml_load_typed`` (Drake's pattern for command-line overrides)."""
     for item in overrides:
         key, sep, value = item.partition("=")
         if not sep:
             raise ShimmyError(f"--set '{item}': expected KEY=VALUE, e.g. axle.caster_deg=3.5")
-        system = with_values(system, {key.strip(): value.strip()}, source=f"--set {item}")
+        key, source = key.strip(), f"--set {item}"
+        checked = check_value(key, value.strip(), field_of(key, source), source)
+        system = yaml_load_typed(schema=System, data=yaml_dump(_nested(key, checked)),
+                                 defaults=system)
     return system
 
 
+def _nested(key: str, value: Any) -> dict[str, Any]:
+    """``{"axle": {"caster_deg": value}}`` from ``"axle.caster_deg"``."""
+    *parents, leaf = key.split(".")
+    node: dict[str, Any] = {leaf: value}
+    for part in reversed(parents):
+        node = {part: node}
+    return node
+
+
 def with_values(system: System, values: dict[str, Any], source: str = "<python>") -> System:
-    """A copy of ``system`` with dotted keys set; string values are read as YAML scalars."""
-    nested: dict[str, Any] = {}
+    """A copy of ``system`` with dotted keys set, each value checked against its rule.
+
+    Fast enough for sweeps (a ``dataclasses.replace`` per level); string values are read
+    as numbers, as from the command line.
+    """
     for key, value in values.items():
-        parameter = field_of(key, source)
-        value = check_value(key, value, parameter, source)
-        node = nested
-        *parents, leaf = key.split(".")
-        for part in parents:
-            node = node.setdefault(part, {})
-        node[leaf] = value
-    return yaml_load_typed(schema=System, data=yaml_dump(nested), defaults=system)
+        checked = check_value(key, value, field_of(key, source), source)
+        system = _replace(system, key.split("."), checked)
+    return system
+
+
+def _replace(node: Any, path: list[str], value: Any) -> Any:
+    head, *rest = path
+    new = value if not rest else _replace(getattr(node, head), rest, value)
+    return dataclasses.replace(node, **{head: new})
 
 
 def value_of(system: System, key: str) -> Any:
@@ -268,3 +285,10 @@ def validate(system: System, source: str = "<python>") -> None:
     """Check every value against its rule; the error names source, key, value and rule."""
     for key in parameter_keys():
         check_value(key, value_of(system, key), field_of(key, source), source)
+
+
+def axis_label(key: str) -> str:
+    """``"epsilon: axle.caster_deg [deg]"``: symbol, key and unit of a parameter, for plots."""
+    metadata = field_of(key, "<plot>").metadata
+    symbol, unit = metadata.get("symbol", ""), metadata.get("unit", "")
+    return f"{symbol}: {key} [{unit}]" if symbol else key

@@ -1,0 +1,153 @@
+"""Stability maps: the largest real part of the eigenvalues over a grid of two parameters,
+at one or more speeds (thesis figs 4.7-4.16, 5.5-5.7).
+
+The state matrices come from :class:`~shimmy_drake.analysis.state_space.StateMatrixGrid`,
+a block of rows at a time (one speed, some y values, every x value), so that a long map
+reports progress and an interrupted one resumes from its partial file with an identical
+result (each matrix's eigenvalues do not depend on the block it is computed in).
+"""
+
+import dataclasses
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from shimmy_drake.analysis.state_space import StateMatrixGrid, assemble
+from shimmy_drake.diagrams import FrontAxleModel
+from shimmy_drake.errors import ShimmyError
+from shimmy_drake.output import write_npz
+
+# An eigenvalue with |Im| at most this fraction of its modulus counts as real.
+_REAL_FRACTION = 1e-9
+# Seconds between two saves of the partial file of a map in progress.
+_SAVE_INTERVAL = 2.0
+# Matrices per block of rows: large enough that numpy's per-call overhead vanishes.
+_BLOCK = 4096
+
+
+@dataclasses.dataclass(frozen=True)
+class StabilityMap:
+    """Largest real part [1/s] over (speed, y, x); ``monotonic`` marks points whose least
+    stable eigenvalue is real and positive (the wheel steers away without vibrating)."""
+
+    tyre: str
+    system_name: str
+    x_key: str
+    x_values: np.ndarray
+    y_key: str
+    y_values: np.ndarray
+    speeds: np.ndarray  # [m/s]; the system's speed when speed is an axis
+    max_real: np.ndarray  # (speeds, y, x)
+    monotonic: np.ndarray  # (speeds, y, x) bool
+
+    @property
+    def stable(self) -> np.ndarray:
+        return self.max_real < 0.0
+
+    def document(self) -> dict:
+        """The contract JSON of ``map --json``."""
+        return {
+            "tyre": self.tyre, "system": self.system_name,
+            "x": {"key": self.x_key, "values": self.x_values.tolist()},
+            "y": {"key": self.y_key, "values": self.y_values.tolist()},
+            "speeds": self.speeds.tolist(),
+            "max_real": self.max_real.tolist(), "stable": self.stable.tolist(),
+            "monotonic": self.monotonic.tolist(),
+        }
+
+
+def row_summary(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Largest real part and monotonic-instability flag of each matrix of a stack."""
+    values = np.linalg.eigvals(A)
+    index = np.argmax(values.real, axis=-1)
+    least_stable = np.take_along_axis(values, index[..., None], axis=-1)[..., 0]
+    is_real = np.abs(least_stable.imag) <= _REAL_FRACTION * np.abs(least_stable)
+    return least_stable.real, is_real & (least_stable.real > 0.0)
+
+
+def stability_map(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str, np.ndarray],
+                  speeds: np.ndarray | None = None, *, partial: Path | None = None,
+                  resume: bool = False, on_row: Callable[[], None] | None = None) -> StabilityMap:
+    """The map of ``model`` over ``x`` and ``y`` = (key, values), at each of ``speeds``.
+
+    ``partial``: a file in which the rows done so far are saved (every few seconds and on
+    any interruption); with ``resume`` the map continues from it. ``on_row`` is called once
+    for each row done (progress).
+    """
+    if "speed" in (x[0], y[0]) and speeds is not None:
+        raise ShimmyError("speed is a map axis: give no --speed")
+    speeds = np.atleast_1d(np.asarray(model.system.speed if speeds is None else speeds, float))
+    axes = [("speed", speeds), (y[0], np.asarray(y[1], float)), (x[0], np.asarray(x[1], float))]
+    if "speed" in (x[0], y[0]):
+        axes[0] = ("speed", np.array([model.system.speed]))
+        speeds = axes[0][1]
+    grid = StateMatrixGrid(model)
+    pieces = grid.pieces(axes)
+    shape = tuple(len(values) for _, values in axes)
+    state = _State.start(shape, partial, resume, _signature(model, axes))
+    last_save = time.perf_counter()
+    rows_per_block = max(1, _BLOCK // shape[2])
+    try:
+        for s in range(shape[0]):
+            for start in range(0, shape[1], rows_per_block):
+                todo = np.flatnonzero(~state.done[s, start:start + rows_per_block]) + start
+                if todo.size == 0:
+                    continue
+                block = assemble(_rows(pieces, s, todo))
+                A = np.broadcast_to(block, (todo.size, shape[2]) + block.shape[-2:])
+                state.max_real[s, todo], state.monotonic[s, todo] = row_summary(A)
+                for j in todo:
+                    state.done[s, j] = True
+                    if on_row is not None:
+                        on_row()
+                if partial is not None and time.perf_counter() - last_save > _SAVE_INTERVAL:
+                    state.save(partial)
+                    last_save = time.perf_counter()
+    except BaseException:
+        if partial is not None:
+            state.save(partial)
+        raise
+    if partial is not None and partial.exists():
+        partial.unlink()
+    return StabilityMap(model.tyre_name, model.system.name, x[0], axes[2][1], y[0], axes[1][1],
+                        speeds, state.max_real, state.monotonic)
+
+
+def _rows(pieces: dict, s: int, rows: np.ndarray) -> dict:
+    """The pieces for rows ``rows`` of speed ``s``: shape (rows or 1, x or 1, ...)."""
+    def pick(array: np.ndarray) -> np.ndarray:
+        along_y = rows if array.shape[1] > 1 else [0]
+        return array[min(s, array.shape[0] - 1)][along_y]
+    return {name: [pick(array) for array in arrays] for name, arrays in pieces.items()}
+
+
+def _signature(model: FrontAxleModel, axes: list) -> np.ndarray:
+    """What a partial file must match to be resumed: tyre, system, grid."""
+    text = repr((model.tyre_name, model.system, [(k, v.tolist()) for k, v in axes]))
+    return np.frombuffer(text.encode(), dtype=np.uint8)
+
+
+@dataclasses.dataclass
+class _State:
+    max_real: np.ndarray
+    monotonic: np.ndarray
+    done: np.ndarray
+    signature: np.ndarray
+
+    @classmethod
+    def start(cls, shape: tuple, partial: Path | None, resume: bool,
+              signature: np.ndarray) -> "_State":
+        if resume and partial is not None and partial.exists():
+            with np.load(partial) as saved:
+                if not np.array_equal(saved["signature"], signature):
+                    raise ShimmyError(f"{partial}: partial map of another system, tyre or "
+                                      "grid; delete it or run without --resume")
+                return cls(saved["max_real"], saved["monotonic"], saved["done"], signature)
+        return cls(np.full(shape, np.nan), np.zeros(shape, bool), np.zeros(shape[:2], bool),
+                   signature)
+
+    def save(self, path: Path) -> None:
+        write_npz(path, max_real=self.max_real, monotonic=self.monotonic, done=self.done,
+                  signature=self.signature)

@@ -1,0 +1,144 @@
+"""State matrices of the front axle for a whole grid of parameter values at once.
+
+Drake's ``Linearize`` of the diagram costs milliseconds a point; a 201 x 201 map would take
+minutes. At the zero state the diagram's A is assembled exactly from three pieces, each
+computed by Drake or read from the parameters:
+
+- body: the plant's mass matrix M and the Jacobian J of the rim motion [y_r, psi_r, gamma_r]
+  with respect to the generalized velocities [dy_a, dpsi_a] (``CalcMassMatrix``,
+  ``CalcJacobianSpatialVelocity``); its rows reordered as [y, gamma, psi], J_F, map the rim
+  force [F_y, M_x, M_z] to generalized forces (virtual work, eq. 4.6);
+- springs: C_s = diag(c_ay, c_apsi) and K = diag(k_ay, k_apsi) of the axle;
+- tyre: the tyre model's own (A_t, B_t, C_t, D_t), from rim motion [u_q; u_v] to rim force,
+  by automatic differentiation of a converted AutoDiff copy that is built once.
+
+With q = [y_a, psi_a], v = dq/dt and the tyre state x_t::
+
+    dv/dt   = M^-1 ((-C_s + J_F^T D_q J) q + (-K + J_F^T D_v J) v + J_F^T C_t x_t)
+    dx_t/dt = B_q J q + B_v J v + A_t x_t
+
+Each piece is evaluated only along the grid axes whose keys change it (caster changes the
+body, yaw stiffness the springs, speed the tyre), and the pieces are broadcast and assembled
+with numpy for the whole grid. The result equals per-point ``Linearize`` (tested).
+"""
+
+import itertools
+from collections.abc import Sequence
+
+import numpy as np
+from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, InitializeAutoDiff
+from pydrake.multibody.tree import JacobianWrtVariable
+
+from shimmy_drake.derived import steered_body
+from shimmy_drake.diagrams import FrontAxleModel
+from shimmy_drake.parameters import System, with_values
+
+SPRING_KEYS = ("axle.lateral_stiffness", "axle.yaw_stiffness",
+               "axle.lateral_damping", "axle.yaw_damping")
+_BELT_BODY = ("mass", "yaw_inertia", "camber_inertia", "spin_inertia")
+# Rows of Drake's spatial velocity Jacobian [w_x, w_y, w_z, v_x, v_y, v_z] in rim-motion
+# order [y_r, psi_r, gamma_r]: v_y, w_z, w_x.
+_RIM_ROWS = [4, 2, 0]
+# Rim-motion rows [y, psi, gamma] reordered as the rim force [F_y, M_x, M_z]: y, gamma, psi.
+_FORCE_ORDER = [0, 2, 1]
+
+
+def pieces_of(key: str, rigid_wheel: bool) -> set[str]:
+    """Which pieces (``body``, ``springs``, ``tyre``) a parameter key changes."""
+    if key in SPRING_KEYS:
+        return {"springs"}
+    if key == "speed" or key.startswith("tyre."):
+        belt_body = key.startswith("tyre.belt.") and key.rsplit(".", 1)[1] in _BELT_BODY
+        return {"tyre", "body"} if (belt_body and rigid_wheel) else {"tyre"}
+    return {"body"}
+
+
+class StateMatrixGrid:
+    """Evaluates the pieces of a model's A and assembles them over a grid of values."""
+
+    def __init__(self, model: FrontAxleModel):
+        self.model = model
+        self._context = model.create_context()
+        self._plant_context = model.axle.plant.GetMyMutableContextFromRoot(self._context)
+        tyre = model.tyre
+        self._tyre_ad = tyre.ToAutoDiffXd()
+        self._tyre_context = self._tyre_ad.CreateDefaultContext()
+        self._num_tyre_states = tyre.num_continuous_states()
+        self._fixed_input = self._tyre_ad.get_input_port(0).FixValue(
+            self._tyre_context, [AutoDiffXd(0.0)] * 6)
+
+    def body(self, system: System) -> tuple[np.ndarray, np.ndarray]:
+        """M (2 x 2) and J (3 x 2) of the plant with the parameters of ``system``."""
+        axle = self.model.axle
+        body = steered_body(system, include_belt=self.model.tyre.rigid_wheel)
+        axle.set_parameters(self._plant_context, system.axle, body)
+        plant = axle.plant
+        M = plant.CalcMassMatrix(self._plant_context)
+        jacobian = plant.CalcJacobianSpatialVelocity(
+            self._plant_context, JacobianWrtVariable.kV, axle.wheel.body_frame(), np.zeros(3),
+            plant.world_frame(), plant.world_frame())
+        return M, jacobian[_RIM_ROWS]
+
+    @staticmethod
+    def springs(system: System) -> tuple[np.ndarray, np.ndarray]:
+        """C_s and K (2 x 2 each)."""
+        axle = system.axle
+        return (np.diag([axle.lateral_stiffness, axle.yaw_stiffness]),
+                np.diag([axle.lateral_damping, axle.yaw_damping]))
+
+    def tyre(self, system: System) -> tuple[np.ndarray, ...]:
+        """(A_t, B_t, C_t, D_t) of the tyre model alone, about zero state and input."""
+        values = self.model.tyre.parameter_values(system)
+        self._tyre_context.get_mutable_numeric_parameter(0).SetFromVector(
+            [AutoDiffXd(v) for v in values])
+        n = self._num_tyre_states
+        seeded = InitializeAutoDiff(np.zeros(n + 6)).ravel()
+        self._tyre_context.SetContinuousState(seeded[:n])
+        self._fixed_input.GetMutableData().set_value(seeded[n:])
+        AB = ExtractGradient(self._tyre_ad.EvalTimeDerivatives(self._tyre_context).CopyToVector())
+        CD = ExtractGradient(self._tyre_ad.get_output_port(0).Eval(self._tyre_context))
+        return AB[:, :n], AB[:, n:], CD[:, :n], CD[:, n:]
+
+    def pieces(self, axes: Sequence[tuple[str, np.ndarray]]) -> dict[str, list[np.ndarray]]:
+        """Each piece as arrays broadcastable over the grid: shape (*sizes or 1, *piece)."""
+        rigid = self.model.tyre.rigid_wheel
+        evaluate = {"body": self.body, "springs": self.springs, "tyre": self.tyre}
+        result = {}
+        for name, function in evaluate.items():
+            dependent = [i for i, (key, _) in enumerate(axes) if name in pieces_of(key, rigid)]
+            shape = [len(values) if i in dependent else 1 for i, (_, values) in enumerate(axes)]
+            arrays = None
+            for index in itertools.product(*(range(n) for n in shape)):
+                values = {axes[i][0]: float(axes[i][1][index[i]]) for i in dependent}
+                parts = function(with_values(self.model.system, values))
+                if arrays is None:
+                    arrays = [np.empty(shape + list(p.shape)) for p in parts]
+                for array, part in zip(arrays, parts, strict=True):
+                    array[index] = part
+            result[name] = arrays
+        return result
+
+    def matrices(self, axes: Sequence[tuple[str, np.ndarray]]) -> np.ndarray:
+        """A for every grid point: shape (*sizes, n, n), axes in the order given."""
+        return assemble(self.pieces(axes))
+
+
+def assemble(pieces: dict[str, list[np.ndarray]]) -> np.ndarray:
+    """The state matrices from broadcastable pieces (see the module docstring)."""
+    (M, J), (C_s, K), (A_t, B_t, C_t, D_t) = pieces["body"], pieces["springs"], pieces["tyre"]
+    J_T = np.swapaxes(J[..., _FORCE_ORDER, :], -1, -2)  # J_F^T
+    M_inv = np.linalg.inv(M)
+    blocks = [
+        [M_inv @ (-C_s + J_T @ D_t[..., :3] @ J), M_inv @ (-K + J_T @ D_t[..., 3:] @ J),
+         M_inv @ J_T @ C_t],
+        [B_t[..., :3] @ J, B_t[..., 3:] @ J, A_t],
+    ]
+    batch = np.broadcast_shapes(*(block.shape[:-2] for row in blocks for block in row))
+    n_t = A_t.shape[-1]
+    A = np.zeros(batch + (4 + n_t, 4 + n_t))
+    A[..., 0:2, 2:4] = np.eye(2)
+    for (start, stop), row in zip(((2, 4), (4, 4 + n_t)), blocks, strict=True):
+        for (left, right), block in zip(((0, 2), (2, 4), (4, 4 + n_t)), row, strict=True):
+            A[..., start:stop, left:right] = block
+    return A
+

@@ -1,0 +1,91 @@
+"""Figures of stability maps and parameter sweeps (thesis figs 4.4-4.16, 5.1-5.12)."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.colors import TwoSlopeNorm  # noqa: E402
+
+from shimmy_drake.analysis import hurwitz  # noqa: E402
+from shimmy_drake.analysis.maps import StabilityMap  # noqa: E402
+from shimmy_drake.parameters import System, axis_label  # noqa: E402
+from shimmy_drake.tyres import tyre_label  # noqa: E402
+
+CASTER, YAW = "axle.caster_deg", "axle.yaw_stiffness"
+
+
+def _finish(axis, stability_map: StabilityMap) -> None:
+    axis.set_xlabel(axis_label(stability_map.x_key))
+    axis.set_ylabel(axis_label(stability_map.y_key))
+
+
+def plot_max_real(stability_map: StabilityMap, system: System, speed_index: int = 0):
+    """Contour of the largest real part (fig. 4.7), the stability boundary in black, the
+    monotonically unstable area hatched, and for the straight tangent model on caster x yaw
+    stiffness the Hurwitz boundaries r2, r3 and tan(eps) = -t_p/R (figs 4.4-4.5)."""
+    m = stability_map
+    figure, axis = plt.subplots(figsize=(9, 6.5))
+    values = m.max_real[speed_index]
+    limit = float(np.nanpercentile(np.abs(values), 95)) or 1.0  # extremes saturate
+    levels = np.linspace(-limit, limit, 41)
+    filled = axis.contourf(m.x_values, m.y_values, np.clip(values, -limit, limit),
+                           levels=levels, cmap="RdBu_r", norm=TwoSlopeNorm(0.0, -limit, limit))
+    figure.colorbar(filled, ax=axis, label="largest real part of the eigenvalues [1/s]")
+    axis.contour(m.x_values, m.y_values, values, levels=[0.0], colors="black", linewidths=2)
+    if m.monotonic[speed_index].any():
+        axis.contourf(m.x_values, m.y_values, m.monotonic[speed_index].astype(float),
+                      levels=[0.5, 1.5], colors="none", hatches=["xx"])
+    if m.tyre == "straight_tangent" and (m.x_key, m.y_key) == (CASTER, YAW) \
+            and hurwitz.applies(system):
+        _hurwitz_overlay(axis, m, system)
+    axis.plot([], [], color="black", linewidth=2, label="stability boundary")
+    axis.fill([], [], facecolor="none", hatch="xx", label="monotonically unstable")
+    axis.legend(loc="upper left", fontsize="small")
+    _finish(axis, m)
+    axis.set_title(f"{system.name}\n{tyre_label(m.tyre)} tyre, "
+                   f"V = {m.speeds[speed_index]:g} m/s (red: unstable, blue: stable)")
+    return figure
+
+
+def _hurwitz_overlay(axis, m: StabilityMap, system: System) -> None:
+    eps = np.radians(m.x_values)
+    for curve, style, label in ((hurwitz.r2(system, eps), "--", "r2 (eq. 4.45)"),
+                                (hurwitz.r3(system, eps), ":", "r3 (eq. 4.45)")):
+        axis.plot(m.x_values, curve, color="darkgreen", linestyle=style, linewidth=2,
+                  label=label)
+    axis.axvline(np.degrees(hurwitz.moment_free_caster(system)), color="darkgreen",
+                 linestyle="-.", linewidth=2, label="tan eps = -t_p/R (eq. 4.46)")
+    axis.set_ylim(m.y_values[0], m.y_values[-1])
+
+
+def plot_unstable_areas(maps: dict[str, StabilityMap], system: System, changed=None,
+                        changed_label: str = ""):
+    """Unstable areas, one panel per tyre model and speed (figs 4.8-4.9, 5.5-5.7); with
+    ``changed`` maps, the baseline grey and the changed map hatched with a dashed boundary
+    (figs 4.10-4.16)."""
+    tyres = list(maps)
+    speeds = maps[tyres[0]].speeds
+    figure, axes = plt.subplots(len(speeds), len(tyres), figsize=(5 * len(tyres),
+                                4.2 * len(speeds)), squeeze=False, sharex=True, sharey=True)
+    for column, tyre in enumerate(tyres):
+        for row, speed in enumerate(speeds):
+            axis, m = axes[row, column], maps[tyre]
+            axis.contourf(m.x_values, m.y_values, (~m.stable[row]).astype(float),
+                          levels=[0.5, 1.5], colors=["0.7"])
+            if changed is not None:
+                c = changed[tyre]
+                axis.contourf(c.x_values, c.y_values, (~c.stable[row]).astype(float),
+                              levels=[0.5, 1.5], colors="none", hatches=["///"])
+                axis.contour(c.x_values, c.y_values, c.max_real[row], levels=[0.0],
+                             colors="black", linestyles="--", linewidths=1.2)
+            axis.set_title(f"{tyre_label(tyre)}, V = {speed:g} m/s")
+            _finish(axis, m)
+    axes[0, 0].fill([], [], color="0.7", label="unstable")
+    if changed is not None:
+        axes[0, 0].fill([], [], facecolor="none", hatch="///",
+                        label=f"unstable, {changed_label}")
+    axes[0, 0].legend(loc="upper left", fontsize="small")
+    figure.suptitle(system.name)
+    figure.tight_layout()
+    return figure

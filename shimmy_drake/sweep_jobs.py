@@ -1,0 +1,67 @@
+"""The sweep commands, ``shimmy-drake map`` and ``shimmy-drake sweep``: stability maps and
+mode tracking over parameter keys, as JSON, or as NPZ, CSV and PNG files."""
+
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from shimmy_drake.analysis.maps import StabilityMap, stability_map
+from shimmy_drake.diagrams import build_front_axle
+from shimmy_drake.errors import ShimmyError
+from shimmy_drake.map_plots import plot_max_real
+from shimmy_drake.output import save_figure, write_csv, write_npz
+from shimmy_drake.parameters import System, field_of, with_values
+from shimmy_drake.progress import Progress
+
+
+def parse_axis(text: str, option: str, system: System) -> tuple[str, np.ndarray]:
+    """``KEY=START:STOP:N`` as (key, N evenly spaced values), each value checked against
+    the key's rule (``speed`` included)."""
+    key, sep, grid = text.partition("=")
+    parts = grid.split(":")
+    try:
+        if not sep or len(parts) != 3:
+            raise ValueError
+        start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
+        if count < 2:
+            raise ValueError
+    except ValueError as error:
+        raise ShimmyError(f"{option} '{text}': expected KEY=START:STOP:N with N >= 2, "
+                          "e.g. axle.caster_deg=-20:20:201") from error
+    key = key.strip()
+    field_of(key, option)
+    for value in (start, stop):  # the rule holds at both ends, so everywhere between
+        with_values(system, {key: value}, source=f"{option} {text}")
+    return key, np.linspace(start, stop, count)
+
+
+def run_map(system: System, tyre: str, x, y, speeds, *, out: Path | None,
+            resume: bool = False, quiet: bool = False) -> StabilityMap:
+    """The map, with a progress line on stderr and, with ``out``, a resumable partial file."""
+    model = build_front_axle(system, tyre)
+    rows = len(y[1]) * (1 if speeds is None or "speed" in (x[0], y[0]) else len(speeds))
+    progress = None if quiet else Progress(f"map {tyre}", rows)
+    partial = None if out is None else Path(out) / f"map_{tyre}.partial.npz"
+    return stability_map(model, x, y, speeds, partial=partial, resume=resume,
+                         on_row=None if progress is None else progress.advance)
+
+
+def write_map(m: StabilityMap, system: System, out: Path) -> list[Path]:
+    """map_<tyre>.npz, map_<tyre>.csv and one PNG per speed."""
+    out = Path(out)
+    paths = [write_npz(out / f"map_{m.tyre}.npz", x_key=np.array(m.x_key),
+                       x_values=m.x_values, y_key=np.array(m.y_key), y_values=m.y_values,
+                       speeds=m.speeds, max_real=m.max_real, monotonic=m.monotonic,
+                       stable=m.stable)]
+    rows = [[m.speeds[s], m.y_values[j], m.x_values[i], m.max_real[s, j, i],
+             bool(m.stable[s, j, i]), bool(m.monotonic[s, j, i])]
+            for s, j, i in np.ndindex(m.max_real.shape)]
+    paths.append(write_csv(out / f"map_{m.tyre}.csv",
+                           ["speed_m_s", m.y_key, m.x_key, "max_real_1_s", "stable",
+                            "monotonic"], rows))
+    for s, speed in enumerate(m.speeds):
+        figure = plot_max_real(m, system, s)
+        paths.append(save_figure(figure, out / f"map_{m.tyre}_{speed:g}ms.png"))
+        plt.close(figure)
+    return paths
