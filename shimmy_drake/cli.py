@@ -73,6 +73,16 @@ def _sweep_parsers(commands) -> None:
                          help="output folder (default: ./shimmy-out)")
     mapping.add_argument("--resume", action="store_true",
                          help="continue an interrupted map from its partial file in --out")
+    sweep = commands.add_parser("sweep", help="suspension modes tracked along one parameter")
+    _system_options(sweep, speed=False)
+    sweep.add_argument("--tyre", action="append", choices=tyre_names(),
+                       help="tyre model (may repeat; default: all; one with --json)")
+    sweep.add_argument("--param", required=True, metavar="KEY=START:STOP:N",
+                       help="the swept parameter key, or speed")
+    sweep.add_argument("--speed", type=float, help="forward speed V [m/s] (default: system's)")
+    sweep.add_argument("--json", action="store_true", help="print one JSON document")
+    sweep.add_argument("--out", default="shimmy-out", type=Path,
+                       help="output folder (default: ./shimmy-out)")
 
 def _rig_parsers(commands) -> None:
     from shimmy_drake.rig import INPUTS
@@ -239,6 +249,24 @@ def _map(args: argparse.Namespace) -> int:
     return 0
 
 
+def _sweep(args: argparse.Namespace) -> int:
+    from shimmy_drake.sweep_jobs import parse_axis, run_sweep, sweep_document, write_sweep
+
+    system = load_system(args.system, args.overrides)
+    if args.speed is not None:
+        system = with_values(system, {"speed": args.speed}, source=f"--speed {args.speed}")
+    axis = parse_axis(args.param, "--param", system)
+    tyres = _one_tyre_for_json(args)
+    tracks = run_sweep(system, tyres, axis, system.speed)
+    if args.json:
+        print(json.dumps(sweep_document(system, tyres[0], axis[0], tracks[tyres[0]],
+                                        system.speed)))
+        return 0
+    for path in write_sweep(tracks, axis[0], system, system.speed, args.out):
+        print(path)
+    return 0
+
+
 def _speeds(text: str) -> list[float]:
     try:
         speeds = [float(v) for v in text.split(",")]
@@ -252,7 +280,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         commands = {"modes": _modes, "analyze": _analyze, "step": _step, "bode": _bode,
-                    "map": _map}
+                    "map": _map, "sweep": _sweep}
         return commands[args.command](args)
     except ShimmyError as error:
         print(f"shimmy-drake: error: {error}", file=sys.stderr)

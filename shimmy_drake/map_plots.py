@@ -89,3 +89,43 @@ def plot_unstable_areas(maps: dict[str, StabilityMap], system: System, changed=N
     figure.suptitle(system.name)
     figure.tight_layout()
     return figure
+
+
+_TRACK_ROWS = (("frequency_hz", "frequency [Hz]"), ("damping_ratio", "damping ratio [-]"),
+               ("amplitude_ratio", "amplitude ratio eta [rad/m]"),
+               ("phase_deg", "relative phase xi [deg]"))
+
+
+def plot_mode_tracks(tracks: dict, key: str, system_name: str, speed: float | None = None):
+    """Frequency, damping, amplitude ratio and phase of both suspension modes along a sweep,
+    one column per mode, one line per tyre model (thesis figs 5.1-5.4)."""
+    figure, axes = plt.subplots(4, 2, sharex=True, figsize=(11, 11))
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for colour, (tyre, track) in zip(colours, tracks.items(), strict=False):
+        for row, (attribute, _) in enumerate(_TRACK_ROWS):
+            for mode in range(min(track.num_modes, 2)):
+                curve = getattr(track, attribute)[:, mode]
+                if attribute == "phase_deg":  # no jumps at +-180 deg in the figure
+                    curve = _unwrapped_deg(curve)
+                axes[row, mode].plot(track.values, curve, color=colour, label=tyre_label(tyre))
+    for row, (_, label) in enumerate(_TRACK_ROWS):
+        axes[row, 0].set_ylabel(label)
+        for mode in range(2):
+            axes[row, mode].grid(True, alpha=0.3)
+    for mode in range(2):
+        axes[0, mode].set_title(f"suspension mode {mode + 1}")
+        axes[1, mode].axhline(0.0, color="black", linewidth=0.8)
+        axes[-1, mode].set_xlabel(axis_label(key))
+    axes[0, 0].legend(fontsize="small")
+    at = "" if speed is None else f", V = {speed:g} m/s"
+    figure.suptitle(f"{system_name}: suspension modes against {key}{at}")
+    figure.tight_layout()
+    return figure
+
+
+def _unwrapped_deg(phase: np.ndarray) -> np.ndarray:
+    """Phase [deg] unwrapped over its finite entries (NaN where a mode is absent)."""
+    result = phase.copy()
+    finite = np.isfinite(phase)
+    result[finite] = np.degrees(np.unwrap(np.radians(phase[finite])))
+    return result

@@ -55,7 +55,6 @@ def write_npz(path: Path, **arrays) -> Path:
     import numpy as np
 
     path = Path(path)
-    with _atomic_path(path) as temporary:
-        with open(temporary, "wb") as handle:
-            np.savez(handle, **arrays)
+    with _atomic_path(path) as temporary, open(temporary, "wb") as handle:
+        np.savez(handle, **arrays)
     return path

@@ -1,5 +1,6 @@
-"""The main job, ``shimmy-drake analyze``: modes and speed sweeps of every tyre model,
-written as a Markdown report with PNG figures and CSV tables."""
+"""The main job, ``shimmy-drake analyze``: for every tyre model the modes at the nominal
+speed, the suspension modes and critical speeds over a speed range, and a caster x yaw
+stiffness stability map, written as a Markdown report with PNG figures and CSV tables."""
 
 import dataclasses
 from collections.abc import Sequence
@@ -8,10 +9,12 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 
+from shimmy_drake.analysis.maps import StabilityMap, stability_map
 from shimmy_drake.analysis.modes import ModalAnalysis
-from shimmy_drake.analysis.sweep import critical_speeds, modes_at, speed_sweep
+from shimmy_drake.analysis.sweep import CriticalSpeed, critical_speeds, modes_at, speed_sweep
 from shimmy_drake.analysis.tracking import ModeTracks
 from shimmy_drake.diagrams import build_front_axle
+from shimmy_drake.map_plots import plot_max_real, plot_unstable_areas
 from shimmy_drake.output import save_figure, write_csv, write_text
 from shimmy_drake.parameters import System
 from shimmy_drake.plotting import plot_eigenvalues, plot_speed_sweep
@@ -19,6 +22,9 @@ from shimmy_drake.tyres import tyre_label
 
 # Default speed range of the sweep [m/s] (issue 2: 1-40 m/s).
 DEFAULT_SPEEDS = np.linspace(1.0, 40.0, 79)
+# The map of the report: caster -20..20 deg (figs 4.7, 5.5) and yaw stiffness from 0 to twice
+# the nominal value, on a 101 x 101 grid.
+MAP_POINTS = 101
 
 
 @dataclasses.dataclass
@@ -27,20 +33,22 @@ class TyreResult:
 
     nominal: ModalAnalysis
     tracks: ModeTracks
-    critical: list[tuple[float, bool]]
-    # Stability at the lowest speed of the sweep.
-    stable_at_start: bool
+    critical: list[CriticalSpeed]
+    stability: StabilityMap
 
 
 def analyze(system: System, out: Path, tyres: Sequence[str],
             speeds: Sequence[float] = DEFAULT_SPEEDS) -> list[Path]:
     """Run the analysis for each tyre model; returns the paths written under ``out``."""
+    caster = ("axle.caster_deg", np.linspace(-20.0, 20.0, MAP_POINTS))
+    yaw = ("axle.yaw_stiffness", np.linspace(0.0, 2.0 * system.axle.yaw_stiffness, MAP_POINTS))
     results = {}
     for tyre in tyres:
         model = build_front_axle(system, tyre)
-        analyses, tracks = speed_sweep(model, speeds)
+        _, tracks = speed_sweep(model, speeds)
         results[tyre] = TyreResult(modes_at(model), tracks,
-                                   critical_speeds(model, speeds, analyses), analyses[0].stable)
+                                   critical_speeds(model, speeds, tracks),
+                                   stability_map(model, caster, yaw))
     out = Path(out)
     paths = [
         _write_modes_csv(out / "modes.csv", results),
@@ -49,7 +57,11 @@ def analyze(system: System, out: Path, tyres: Sequence[str],
               out / "speed_sweep.png"),
         _save(plot_eigenvalues({t: r.nominal for t, r in results.items()}, system.name,
                                system.speed), out / "eigenvalues.png"),
+        _save(plot_unstable_areas({t: r.stability for t, r in results.items()}, system),
+              out / "map_unstable_areas.png"),
     ]
+    paths += [_save(plot_max_real(r.stability, system), out / f"map_{t}.png")
+              for t, r in results.items()]
     paths.append(write_text(out / "report.md", _report(system, results, speeds)))
     return paths
 
@@ -105,20 +117,24 @@ def _report(system: System, results: dict[str, TyreResult], speeds: Sequence[flo
                 f"| {mode.frequency_hz:.3f} | {mode.damping_ratio:.4f} "
                 f"| {mode.amplitude_ratio:.3f} | {mode.phase_deg:.1f} |"
             )
-    lines += ["", "| tyre model | stable at nominal speed | largest real part [1/s] |",
-              "|---|---|---|"]
+    lines += ["", "| tyre model | stable at nominal speed | largest real part [1/s] "
+              "| stable share of the map |", "|---|---|---|---|"]
     lines += [f"| {tyre_label(t)} | {'yes' if r.nominal.stable else 'no'} "
-              f"| {r.nominal.max_real:.4g} |" for t, r in results.items()]
+              f"| {r.nominal.max_real:.4g} | {100 * r.stability.stable.mean():.0f} % |"
+              for t, r in results.items()]
     lines += ["", f"## Critical speeds in {speeds[0]:g}-{speeds[-1]:g} m/s", "",
-              "Speeds where the largest real part of the eigenvalues crosses zero "
-              "(refined by Brent's method).", ""]
+              "Speeds where the damping of a tracked suspension mode crosses zero "
+              "(refined by Brent's method on the continued mode).", ""]
     for tyre, result in results.items():
-        start = "stable" if result.stable_at_start else "unstable"
-        found = ", ".join(f"{v:.3f} m/s ({'stable' if s else 'unstable'} above)"
-                          for v, s in result.critical) or f"none ({start} throughout)"
-        lines.append(f"- {tyre_label(tyre)}: {start} at {speeds[0]:g} m/s; crossings: {found}")
+        found = ", ".join(f"{c.speed:.3f} m/s (mode {c.mode}, {c.frequency_hz:.2f} Hz, "
+                          f"{'stable' if c.stable_above else 'unstable'} above)"
+                          for c in result.critical) or "none"
+        lines.append(f"- {tyre_label(tyre)}: {found}")
     lines += ["", "## Figures", "", "![suspension modes against speed](speed_sweep.png)", "",
               "![eigenvalues at the nominal speed](eigenvalues.png)", "",
-              "Tables: `modes.csv` (nominal speed), `speed_sweep.csv` (tracked suspension modes).",
-              ""]
+              "Caster x yaw stiffness at the nominal speed (grey: unstable):", "",
+              "![unstable areas](map_unstable_areas.png)", ""]
+    lines += [f"![largest real part, {tyre_label(t)}](map_{t}.png)" for t in results]
+    lines += ["", "Tables: `modes.csv` (nominal speed), `speed_sweep.csv` (tracked suspension "
+              "modes).", ""]
     return "\n".join(lines)

@@ -65,3 +65,43 @@ def write_map(m: StabilityMap, system: System, out: Path) -> list[Path]:
         paths.append(save_figure(figure, out / f"map_{m.tyre}_{speed:g}ms.png"))
         plt.close(figure)
     return paths
+
+
+def run_sweep(system: System, tyres: list[str], axis, speed: float | None) -> dict:
+    """Tracked suspension modes of each tyre model along ``axis`` = (key, values)."""
+    from shimmy_drake.analysis.sweep import parameter_sweep
+
+    return {tyre: parameter_sweep(build_front_axle(system, tyre), axis[0], axis[1], speed)[1]
+            for tyre in tyres}
+
+
+def sweep_document(system: System, tyre: str, key: str, tracks, speed: float) -> dict:
+    """JSON of ``sweep --json``: the tracked modes' frequency [Hz], damping ratio [-],
+    amplitude ratio [rad/m] and phase [deg] (null where a mode is not oscillatory)."""
+    def column(values: np.ndarray) -> list:
+        return [None if not np.isfinite(v) else float(v) for v in values]
+
+    modes = [{attribute: column(getattr(tracks, attribute)[:, j])
+              for attribute in ("frequency_hz", "damping_ratio", "amplitude_ratio",
+                                "phase_deg")} for j in range(tracks.num_modes)]
+    return {"system": system.name, "tyre": tyre, "speed": speed,
+            "param": {"key": key, "values": tracks.values.tolist()}, "modes": modes}
+
+
+def write_sweep(tracks: dict, key: str, system: System, speed: float, out: Path) -> list[Path]:
+    """sweep_<key>.csv and sweep_<key>.png."""
+    from shimmy_drake.map_plots import plot_mode_tracks
+
+    out = Path(out)
+    rows = [[tyre, t.values[i], j + 1, t.frequency_hz[i, j], t.damping_ratio[i, j],
+             t.amplitude_ratio[i, j], t.phase_deg[i, j]]
+            for tyre, t in tracks.items() for i in range(len(t.values))
+            for j in range(t.num_modes)]
+    stem = f"sweep_{key.replace('.', '_')}"
+    paths = [write_csv(out / f"{stem}.csv", ["tyre", key, "mode", "frequency_hz",
+                                              "damping_ratio", "amplitude_ratio_rad_m",
+                                              "phase_deg"], rows)]
+    figure = plot_mode_tracks(tracks, key, system.name, None if key == "speed" else speed)
+    paths.append(save_figure(figure, out / f"{stem}.png"))
+    plt.close(figure)
+    return paths

@@ -65,7 +65,8 @@ def test_analyze_writes_report_figures_and_tables(capsys, tmp_path):
     assert code == 0
     written = {Path(line).name for line in out.split()}
     assert written == {"report.md", "modes.csv", "speed_sweep.csv", "speed_sweep.png",
-                       "eigenvalues.png"}
+                       "eigenvalues.png", "map_unstable_areas.png", "map_straight_tangent.png",
+                       "map_von_schlippe.png", "map_rigid_ring.png"}
     report = (tmp_path / "report.md").read_text()
     assert all(label in report for label in ("straight tangent", "von schlippe", "rigid ring"))
     assert "Critical speeds" in report
@@ -160,5 +161,52 @@ def test_step_and_bode_write_figures_and_tables(capsys, tmp_path):
     (["bode", "--input", "yaw", "--frequency", "10:1:5"], "0 < START < STOP"),
 ])
 def test_rig_errors(capsys, argv, words):
+    code, _, err = run(capsys, *argv)
+    assert code == 2 and words in err
+
+
+def test_map_json_follows_contract(capsys):
+    code, out, err = run(capsys, "map", "--system", "passenger_car", "--tyre",
+                         "straight_tangent", "--x", "axle.caster_deg=-20:20:21",
+                         "--y", "axle.yaw_stiffness=0:50000:11", "--speed", "25", "--json")
+    assert code == 0
+    document = json.loads(out)
+    jsonschema.validate(document, schema("map"))
+    assert np.array(document["max_real"]).shape == (1, 11, 21)
+    assert np.array_equal(np.array(document["stable"]), np.array(document["max_real"]) < 0)
+    assert "map straight_tangent" in err  # progress on stderr, not stdout
+
+
+def test_map_and_sweep_write_files(capsys, tmp_path):
+    code, out, _ = run(capsys, "map", "--tyre", "von_schlippe", "--x", "speed=5:30:6",
+                       "--y", "axle.caster_deg=-10:10:5", "--out", str(tmp_path))
+    assert code == 0
+    assert {Path(p).name for p in out.split()} == {"map_von_schlippe.npz",
+                                                   "map_von_schlippe.csv",
+                                                   "map_von_schlippe_25ms.png"}
+    code, out, _ = run(capsys, "sweep", "--system", "truck", "--param",
+                       "axle.yaw_stiffness=5e4:2e5:7", "--out", str(tmp_path))
+    assert code == 0
+    assert {Path(p).name for p in out.split()} == {"sweep_axle_yaw_stiffness.csv",
+                                                   "sweep_axle_yaw_stiffness.png"}
+    code, out, _ = run(capsys, "sweep", "--tyre", "rigid_ring", "--param", "speed=5:30:4",
+                       "--json")
+    document = json.loads(out)
+    assert document["param"] == {"key": "speed", "values": [5.0, 13.333333333333334,
+                                                            21.666666666666668, 30.0]}
+    assert len(document["modes"]) == 2 and len(document["modes"][0]["frequency_hz"]) == 4
+
+
+@pytest.mark.parametrize(("argv", "words"), [
+    (["map", "--tyre", "rigid_ring", "--x", "axle.caster_deg=-95:20:5",
+      "--y", "axle.yaw_stiffness=0:1:3"], "between -89 and 89"),
+    (["map", "--tyre", "rigid_ring", "--x", "axle.caster=-9:20:5",
+      "--y", "axle.yaw_stiffness=0:1:3"], "unknown key 'axle.caster'"),
+    (["map", "--tyre", "rigid_ring", "--x", "speed=1:20:5", "--y", "axle.yaw_stiffness=0:1:3",
+      "--speed", "3"], "speed is a map axis"),
+    (["sweep", "--param", "axle.mass=-1:20:5"], "must be a positive number"),
+    (["sweep", "--param", "axle.mass"], "KEY=START:STOP:N"),
+])
+def test_sweep_errors(capsys, argv, words):
     code, _, err = run(capsys, *argv)
     assert code == 2 and words in err

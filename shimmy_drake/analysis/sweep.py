@@ -1,49 +1,79 @@
-"""Sweeps of the front axle's modes over forward speed (thesis fig. 5.4)."""
+"""One-parameter sweeps of the front axle's modes, with the suspension modes tracked by
+eigenvector continuity (thesis figs 5.1-5.4, 5.11-5.12), and critical speeds."""
 
+import dataclasses
 from collections.abc import Sequence
 
+import numpy as np
 import scipy.optimize
 
 from shimmy_drake.analysis.linearize import state_matrix
-from shimmy_drake.analysis.modes import ModalAnalysis, modal_analysis
-from shimmy_drake.analysis.tracking import ModeTracks, track_suspension_modes
+from shimmy_drake.analysis.modes import ModalAnalysis, Mode, modal_analysis
+from shimmy_drake.analysis.state_space import StateMatrixGrid
+from shimmy_drake.analysis.tracking import ModeTracks, modal_assurance, track_suspension_modes
 from shimmy_drake.diagrams import FrontAxleModel
 
 
 def modes_at(model: FrontAxleModel, speed: float | None = None) -> ModalAnalysis:
-    """Modes of the model as built, at ``speed`` [m/s] (default: the system's speed)."""
+    """Modes of the model as built (Drake ``Linearize``), at ``speed`` [m/s] (default: the
+    system's)."""
     context = model.create_context()
     if speed is not None:
         model.set_speed(context, speed)
     return modal_analysis(state_matrix(model, context), model.state_names)
 
 
+def parameter_sweep(model: FrontAxleModel, key: str, values: Sequence[float],
+                    speed: float | None = None) -> tuple[list[ModalAnalysis], ModeTracks]:
+    """Modes at each value of ``key`` (a parameter key or ``speed``), at ``speed`` (default:
+    the system's), and the suspension modes tracked from the first value."""
+    values = np.asarray(values, dtype=float)
+    axes = [(key, values)]
+    if speed is not None and key != "speed":
+        axes.insert(0, ("speed", np.array([speed])))
+    n = len(model.state_names)
+    A = StateMatrixGrid(model).matrices(axes).reshape(len(values), n, n)
+    analyses = [modal_analysis(a, model.state_names) for a in A]
+    return analyses, track_suspension_modes(values, analyses)
+
+
 def speed_sweep(model: FrontAxleModel, speeds: Sequence[float]) -> tuple[list, ModeTracks]:
-    """Modes at each speed [m/s] (one Context, speed changed in place) and the tracked
-    suspension modes, followed from the first speed by eigenvector continuity."""
-    context = model.create_context()
-    analyses = []
-    for speed in speeds:
-        model.set_speed(context, speed)
-        analyses.append(modal_analysis(state_matrix(model, context), model.state_names))
-    return analyses, track_suspension_modes(speeds, analyses)
+    """:func:`parameter_sweep` over the forward speed [m/s]."""
+    return parameter_sweep(model, "speed", speeds)
+
+
+@dataclasses.dataclass(frozen=True)
+class CriticalSpeed:
+    """A speed [m/s] where suspension mode ``mode`` (1 or 2, as tracked) has zero damping."""
+
+    speed: float
+    mode: int
+    frequency_hz: float
+    stable_above: bool  # the mode's damping is positive just above this speed
 
 
 def critical_speeds(model: FrontAxleModel, speeds: Sequence[float],
-                    analyses: Sequence[ModalAnalysis]) -> list[tuple[float, bool]]:
-    """Speeds [m/s] where the largest real part crosses zero, refined by Brent's method
-    between the grid points that bracket a crossing; each with whether the axle is stable
-    just above it."""
-    context = model.create_context()
+                    tracks: ModeTracks | None = None) -> list[CriticalSpeed]:
+    """Zero crossings of each tracked suspension mode's damping ratio over ``speeds``,
+    refined by Brent's method on the damping of the mode that continues the tracked one
+    (largest modal assurance with its eigenvector at the lower grid speed)."""
+    speeds = np.asarray(speeds, dtype=float)
+    if tracks is None:
+        _, tracks = speed_sweep(model, speeds)
+    found = []
+    for j in range(tracks.num_modes):
+        zeta = tracks.damping_ratio[:, j]
+        for i in np.flatnonzero(np.sign(zeta[:-1]) * np.sign(zeta[1:]) < 0):
+            reference = tracks.modes[i][j]
+            speed = scipy.optimize.brentq(
+                lambda v, r=reference: _continued(model, v, r).damping_ratio,
+                speeds[i], speeds[i + 1], xtol=1e-10, rtol=1e-14)
+            mode = _continued(model, speed, reference)
+            found.append(CriticalSpeed(float(speed), j + 1, mode.frequency_hz, zeta[i + 1] > 0))
+    return sorted(found, key=lambda c: c.speed)
 
-    def max_real(speed: float) -> float:
-        model.set_speed(context, speed)
-        return modal_analysis(state_matrix(model, context), model.state_names).max_real
 
-    crossings = []
-    for i in range(len(speeds) - 1):
-        if analyses[i].stable != analyses[i + 1].stable:
-            speed = scipy.optimize.brentq(max_real, speeds[i], speeds[i + 1], xtol=1e-9,
-                                          rtol=1e-12)
-            crossings.append((float(speed), analyses[i + 1].stable))
-    return crossings
+def _continued(model: FrontAxleModel, speed: float, reference: Mode) -> Mode:
+    """The mode at ``speed`` whose eigenvector is closest to ``reference``'s."""
+    modes = modes_at(model, speed).modes
+    return max(modes, key=lambda m: modal_assurance(m.vector, reference.vector))

@@ -24,6 +24,8 @@ class ModeTracks:
     damping_ratio: np.ndarray
     amplitude_ratio: np.ndarray
     phase_deg: np.ndarray
+    # The tracked Mode objects, rows by point (eigenvectors for continuing a mode).
+    modes: list = dataclasses.field(default_factory=list, repr=False, compare=False)
 
     @property
     def num_modes(self) -> int:
@@ -74,4 +76,5 @@ def _tabulate(values: np.ndarray, rows: list[list[Mode]], width: int) -> ModeTra
         damping_ratio=column("damping_ratio", float),
         amplitude_ratio=column("amplitude_ratio", float),
         phase_deg=column("phase_deg", float),
+        modes=rows,
     )
