@@ -66,8 +66,10 @@ def plot_unstable_areas(maps: dict[str, StabilityMap], system: System, changed=N
     (figs 4.10-4.16)."""
     tyres = list(maps)
     speeds = maps[tyres[0]].speeds
-    figure, axes = plt.subplots(len(speeds), len(tyres), figsize=(5 * len(tyres),
-                                4.2 * len(speeds)), squeeze=False, sharex=True, sharey=True)
+    rows, columns = (1, len(speeds)) if len(tyres) == 1 else (len(speeds), len(tyres))
+    figure, grid = plt.subplots(rows, columns, figsize=(5 * columns, 4.2 * rows),
+                                squeeze=False, sharex=True, sharey=True)
+    axes = grid.reshape(len(speeds), len(tyres))  # [speed, tyre]
     for column, tyre in enumerate(tyres):
         for row, speed in enumerate(speeds):
             axis, m = axes[row, column], maps[tyre]
@@ -129,3 +131,23 @@ def _unwrapped_deg(phase: np.ndarray) -> np.ndarray:
     finite = np.isfinite(phase)
     result[finite] = np.degrees(np.unwrap(np.radians(phase[finite])))
     return result
+
+
+def plot_least_damped(m, system_name: str, tyre: str):
+    """Contours of the least damped suspension mode's frequency at 0.5 Hz intervals, and
+    the mode switches as thick lines (thesis figs 5.8-5.10)."""
+    figure, axis = plt.subplots(figsize=(9, 6.5))
+    low = np.floor(np.nanmin(m.frequency_hz) * 2) / 2
+    levels = np.arange(low, np.nanmax(m.frequency_hz) + 0.5, 0.5)
+    lines = axis.contour(m.x_values, m.y_values, m.frequency_hz, levels=levels,
+                         cmap="viridis", linewidths=0.8)
+    axis.clabel(lines, fontsize=7, fmt="%.1f")
+    axis.contour(m.x_values, m.y_values, m.which.astype(float), levels=[0.5], colors="black",
+                 linewidths=3)
+    axis.plot([], [], color="black", linewidth=3, label="mode switch")
+    axis.legend(loc="upper left", fontsize="small")
+    axis.set_xlabel(axis_label(m.x_key))
+    axis.set_ylabel(axis_label(m.y_key))
+    axis.set_title(f"{system_name}\n{tyre_label(tyre)} tyre: frequency [Hz] of the least "
+                   f"damped suspension mode, V = {m.speed:g} m/s")
+    return figure

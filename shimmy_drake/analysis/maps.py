@@ -151,3 +151,36 @@ class _State:
     def save(self, path: Path) -> None:
         write_npz(path, max_real=self.max_real, monotonic=self.monotonic, done=self.done,
                   signature=self.signature)
+
+
+@dataclasses.dataclass(frozen=True)
+class LeastDampedMap:
+    """Over (y, x): frequency [Hz] of the less damped of the two suspension modes, and which
+    one it is (0: the lower-frequency mode, 1: the higher); where that index changes, the
+    least damped mode switches and its frequency jumps (thesis figs 5.8-5.10)."""
+
+    x_key: str
+    x_values: np.ndarray
+    y_key: str
+    y_values: np.ndarray
+    speed: float
+    frequency_hz: np.ndarray
+    which: np.ndarray
+
+
+def least_damped_map(model: FrontAxleModel, x: tuple[str, np.ndarray],
+                     y: tuple[str, np.ndarray]) -> LeastDampedMap:
+    """The least damped suspension mode over a grid, at the system's speed (modes classified
+    by participation at every point)."""
+    from shimmy_drake.analysis.modes import modal_analysis
+
+    A = StateMatrixGrid(model).matrices([y, x])
+    frequency = np.full(A.shape[:2], np.nan)
+    which = np.zeros(A.shape[:2], dtype=int)
+    for j, i in np.ndindex(A.shape[:2]):
+        modes = modal_analysis(A[j, i], model.state_names).suspension_modes()
+        if modes:
+            k = int(np.argmin([m.damping_ratio for m in modes]))
+            frequency[j, i], which[j, i] = modes[k].frequency_hz, k
+    return LeastDampedMap(x[0], np.asarray(x[1]), y[0], np.asarray(y[1]), model.system.speed,
+                          frequency, which)
