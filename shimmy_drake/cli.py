@@ -84,6 +84,7 @@ def _sweep_parsers(commands) -> None:
     sweep.add_argument("--out", default="shimmy-out", type=Path,
                        help="output folder (default: ./shimmy-out)")
 
+
 def _rig_parsers(commands) -> None:
     from shimmy_drake.rig import INPUTS
 
@@ -202,11 +203,17 @@ def _step(args: argparse.Namespace) -> int:
     amplitude = np.radians(args.amplitude)  # rad, or 1/m from deg/m for turn slip
     responses = step_responses(system, tyres, args.input, amplitude=amplitude, speed=speed,
                                distance=distance, samples=args.samples)
+    return _emit(args, lambda: step_document(responses[0]),
+                 lambda: write_steps(responses, system, args.out))
+
+
+def _emit(args: argparse.Namespace, document, write) -> int:
+    """Print the JSON ``document()`` with --json, else write the files and print their paths."""
     if args.json:
-        print(json.dumps(step_document(responses[0])))
-        return 0
-    for path in write_steps(responses, system, args.out):
-        print(path)
+        print(json.dumps(document()))
+    else:
+        for path in write():
+            print(path)
     return 0
 
 
@@ -216,21 +223,15 @@ def _bode(args: argparse.Namespace) -> int:
     system = load_system(args.system, args.overrides)
     tyres = _one_tyre_for_json(args)
     speeds = _speeds(args.speed)
-    start, stop, count = parse_range(args.frequency, "--frequency")[[0, -1]].tolist() + [
-        len(parse_range(args.frequency, "--frequency"))]
-    if start <= 0.0 or stop <= start:
+    grid = parse_range(args.frequency, "--frequency")
+    if grid[0] <= 0.0 or grid[-1] <= grid[0]:
         raise ShimmyError(f"--frequency '{args.frequency}': need 0 < START < STOP (Hz)")
-    frequency_hz = np.geomspace(start, stop, count)
-    if args.json:
-        if len(speeds) != 1:
-            raise ShimmyError("--json prints the response at one speed: give one --speed")
-        responses, _ = bode_responses(system, tyres, args.input, speeds[0], frequency_hz)
-        print(json.dumps(bode_document(responses[0])))
-        return 0
+    frequency_hz = np.geomspace(grid[0], grid[-1], len(grid))
+    if args.json and len(speeds) != 1:
+        raise ShimmyError("--json prints the response at one speed: give one --speed")
     by_speed = {v: bode_responses(system, tyres, args.input, v, frequency_hz) for v in speeds}
-    for path in write_bode(by_speed, system, args.out):
-        print(path)
-    return 0
+    return _emit(args, lambda: bode_document(by_speed[speeds[0]][0][0]),
+                 lambda: write_bode(by_speed, system, args.out))
 
 
 def _map(args: argparse.Namespace) -> int:
@@ -241,30 +242,19 @@ def _map(args: argparse.Namespace) -> int:
     speeds = None if args.speed is None else _speeds(args.speed)
     result = run_map(system, args.tyre, x, y, speeds, out=None if args.json else args.out,
                      resume=args.resume)
-    if args.json:
-        print(json.dumps(result.document()))
-        return 0
-    for path in write_map(result, system, args.out):
-        print(path)
-    return 0
+    return _emit(args, result.document, lambda: write_map(result, system, args.out))
 
 
 def _sweep(args: argparse.Namespace) -> int:
     from shimmy_drake.sweep_jobs import parse_axis, run_sweep, sweep_document, write_sweep
 
-    system = load_system(args.system, args.overrides)
-    if args.speed is not None:
-        system = with_values(system, {"speed": args.speed}, source=f"--speed {args.speed}")
+    system = _load(args)
     axis = parse_axis(args.param, "--param", system)
     tyres = _one_tyre_for_json(args)
     tracks = run_sweep(system, tyres, axis, system.speed)
-    if args.json:
-        print(json.dumps(sweep_document(system, tyres[0], axis[0], tracks[tyres[0]],
-                                        system.speed)))
-        return 0
-    for path in write_sweep(tracks, axis[0], system, system.speed, args.out):
-        print(path)
-    return 0
+    return _emit(args, lambda: sweep_document(system, tyres[0], axis[0], tracks[tyres[0]],
+                                              system.speed),
+                 lambda: write_sweep(tracks, axis[0], system, system.speed, args.out))
 
 
 def _speeds(text: str) -> list[float]:
