@@ -12,9 +12,10 @@ from pathlib import Path
 
 import numpy as np
 
+from shimmy_drake.castered_parameters import CasteredWheelSystem
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.parameters import System, builtin_systems, load_system, with_values
-from shimmy_drake.tyres import tyre_names
+from shimmy_drake.tyres import all_tyre_names, tyre_names
 
 
 def _system_options(parser: argparse.ArgumentParser, *, speed: bool = True) -> None:
@@ -40,14 +41,14 @@ def _parser() -> argparse.ArgumentParser:
 
     modes = commands.add_parser("modes", help="eigenvalues and modes at one speed")
     _system_options(modes)
-    modes.add_argument("--tyre", required=True, choices=tyre_names(), help="tyre model")
+    modes.add_argument("--tyre", required=True, choices=all_tyre_names(), help="tyre model")
     modes.add_argument("--json", action="store_true", help="print one JSON document")
 
     analyze = commands.add_parser(
         "analyze", help="the main job: modes and speed sweeps of every tyre model, as a report"
     )
     _system_options(analyze, speed=False)
-    analyze.add_argument("--tyre", action="append", choices=tyre_names(),
+    analyze.add_argument("--tyre", action="append", choices=all_tyre_names(),
                          help="tyre model (may repeat; default: all)")
     analyze.add_argument("--speeds", default="1:40:79", metavar="START:STOP:N",
                          help="speed range of the sweep [m/s] (default: 1:40:79)")
@@ -61,7 +62,7 @@ def _parser() -> argparse.ArgumentParser:
 def _sweep_parsers(commands) -> None:
     mapping = commands.add_parser("map", help="stability map over two parameters")
     _system_options(mapping, speed=False)
-    mapping.add_argument("--tyre", required=True, choices=tyre_names(), help="tyre model")
+    mapping.add_argument("--tyre", required=True, choices=all_tyre_names(), help="tyre model")
     mapping.add_argument("--x", required=True, metavar="KEY=START:STOP:N",
                          help="horizontal axis: a parameter key or speed")
     mapping.add_argument("--y", required=True, metavar="KEY=START:STOP:N",
@@ -75,7 +76,7 @@ def _sweep_parsers(commands) -> None:
                          help="continue an interrupted map from its partial file in --out")
     sweep = commands.add_parser("sweep", help="suspension modes tracked along one parameter")
     _system_options(sweep, speed=False)
-    sweep.add_argument("--tyre", action="append", choices=tyre_names(),
+    sweep.add_argument("--tyre", action="append", choices=all_tyre_names(),
                        help="tyre model (may repeat; default: all; one with --json)")
     sweep.add_argument("--param", required=True, metavar="KEY=START:STOP:N",
                        help="the swept parameter key, or speed")
@@ -93,7 +94,7 @@ def _rig_parsers(commands) -> None:
     for parser in (step, bode):
         _system_options(parser, speed=False)
         parser.set_defaults(system="passenger_car_tyre")
-        parser.add_argument("--tyre", action="append", choices=tyre_names(),
+        parser.add_argument("--tyre", action="append", choices=all_tyre_names(),
                             help="tyre model (may repeat; default: all; one with --json)")
         parser.add_argument("--input", required=True, choices=INPUTS, help="rig input")
         parser.add_argument("--json", action="store_true", help="print one JSON document")
@@ -173,13 +174,16 @@ def _analyze(args: argparse.Namespace) -> int:
     speeds = parse_range(args.speeds, "--speeds")
     if speeds.min() <= 0.0:
         raise ShimmyError(f"--speeds '{args.speeds}': speeds must be positive (m/s)")
-    for path in analyze(system, args.out, args.tyre or tyre_names(), speeds):
+    if isinstance(system, CasteredWheelSystem):
+        raise ShimmyError(f"{args.system}: analyze is the front axle's job; for a castered "
+                          "wheel use modes, map or sweep")
+    for path in analyze(system, args.out, args.tyre or tyre_names(system), speeds):
         print(path)
     return 0
 
 
-def _one_tyre_for_json(args: argparse.Namespace) -> list[str]:
-    tyres = args.tyre or tyre_names()
+def _one_tyre_for_json(args: argparse.Namespace, system=None) -> list[str]:
+    tyres = args.tyre or tyre_names(system)
     if args.json and len(tyres) != 1:
         raise ShimmyError("--json prints one tyre model's response: give exactly one --tyre")
     return tyres
@@ -250,7 +254,7 @@ def _sweep(args: argparse.Namespace) -> int:
 
     system = _load(args)
     axis = parse_axis(args.param, "--param", system)
-    tyres = _one_tyre_for_json(args)
+    tyres = _one_tyre_for_json(args, system)
     tracks = run_sweep(system, tyres, axis, system.speed)
     return _emit(args, lambda: sweep_document(system, tyres[0], axis[0], tracks[tyres[0]],
                                               system.speed),

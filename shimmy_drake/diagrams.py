@@ -1,47 +1,50 @@
-"""Wiring: front axle plant + rim adapters + tyre model -> one Drake ``Diagram``."""
+"""Wiring: a plant (front axle, or castered wheel test machine) + rim adapters + tyre model
+-> one Drake ``Diagram``."""
 
 import dataclasses
 
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, LeafSystem
 
 from shimmy_drake.adapters import RimForceApplier, RimMotionSensor
+from shimmy_drake.castered_parameters import CasteredWheelSystem
 from shimmy_drake.derived import steered_body
-from shimmy_drake.parameters import System
-from shimmy_drake.plants.front_axle import FrontAxle, add_front_axle
+from shimmy_drake.plants.castered_wheel import add_castered_wheel
+from shimmy_drake.plants.front_axle import add_front_axle
 from shimmy_drake.tyres import tyre_class
 
 
 @dataclasses.dataclass
 class FrontAxleModel:
-    """A front axle with a tyre model, and the handles to set its parameters.
+    """A plant with a tyre model, and the handles to set its parameters.
 
-    The diagram's continuous state is ``state_names``: the plant's
-    [y_a, psi_a, dy_a, dpsi_a] followed by the tyre model's own states.
+    ``axle`` is the plant's handle object (:class:`~shimmy_drake.plants.front_axle.FrontAxle`
+    or :class:`~shimmy_drake.plants.castered_wheel.CasteredWheel`). The diagram's continuous
+    state is ``state_names``: the plant's ([y_a, psi_a, dy_a, dpsi_a], or [psi_a, dpsi_a]
+    for the castered wheel) followed by the tyre model's own states.
     """
 
-    system: System
+    system: object
     tyre_name: str
     diagram: Diagram
-    axle: FrontAxle
+    axle: object
     tyre: LeafSystem
     state_names: tuple[str, ...]
 
-    def create_context(self, system: System | None = None) -> Context:
+    def create_context(self, system=None) -> Context:
         """A Context at zero state with the parameters of ``system`` (default: as built)."""
         context = self.diagram.CreateDefaultContext()
         if system is not None:
             self.set_parameters(context, system)
         return context
 
-    def set_parameters(self, context: Context, system: System) -> None:
+    def set_parameters(self, context: Context, system) -> None:
         """Write every parameter of ``system`` into ``context``: no rebuild for a sweep.
 
         Only the tyre model and the Pade order (which set the state dimension) are fixed
         by the build.
         """
         plant_context = self.axle.plant.GetMyMutableContextFromRoot(context)
-        body = steered_body(system, include_belt=self.tyre.rigid_wheel)
-        self.axle.set_parameters(plant_context, system.axle, body)
+        self.axle.configure(plant_context, system, self.tyre.rigid_wheel)
         self.tyre.set_parameters(self.tyre.GetMyMutableContextFromRoot(context), system)
 
     def set_speed(self, context: Context, speed: float) -> None:
@@ -49,20 +52,28 @@ class FrontAxleModel:
         self.tyre.set_speed(self.tyre.GetMyMutableContextFromRoot(context), speed)
 
 
-def build_front_axle(system: System, tyre: str = "straight_tangent") -> FrontAxleModel:
-    """The front axle of ``system`` with the tyre model named ``tyre``."""
-    tyre_type = tyre_class(tyre)
+def build_front_axle(system, tyre: str = "straight_tangent") -> FrontAxleModel:
+    """The plant of ``system`` with the tyre model named ``tyre``: the front axle of a
+    :class:`~shimmy_drake.parameters.System`, the test machine of a
+    :class:`~shimmy_drake.castered_parameters.CasteredWheelSystem`."""
+    tyre_type = tyre_class(tyre, system)
     builder = DiagramBuilder()
-    body = steered_body(system, include_belt=tyre_type.rigid_wheel)
-    axle = add_front_axle(builder, system.axle, body)
+    if isinstance(system, CasteredWheelSystem):
+        plant = add_castered_wheel(builder, system)
+    else:
+        plant = add_front_axle(builder, system.axle,
+                               steered_body(system, include_belt=tyre_type.rigid_wheel))
     tyre_system = builder.AddNamedSystem(tyre, tyre_type.from_system(system))
-    connect_tyre(builder, axle.plant, int(axle.wheel.index()), tyre_system)
+    connect_tyre(builder, plant.plant, int(plant.wheel.index()), tyre_system)
     diagram = builder.Build()
-    diagram.set_name(f"front axle with {tyre} tyre")
-    names = tuple(axle.state_names) + tuple(tyre_system.state_names)
+    diagram.set_name(f"{plant.plant.get_name()} with {tyre} tyre")
+    names = tuple(plant.state_names) + tuple(tyre_system.state_names)
     if len(names) != diagram.num_continuous_states():
         raise AssertionError("state names do not cover the diagram state")
-    return FrontAxleModel(system, tyre, diagram, axle, tyre_system, names)
+    return FrontAxleModel(system, tyre, diagram, plant, tyre_system, names)
+
+
+build_model = build_front_axle
 
 
 def connect_tyre(builder: DiagramBuilder, plant, body_index: int, tyre: LeafSystem) -> None:

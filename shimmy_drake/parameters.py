@@ -176,22 +176,37 @@ def system_path(system: str | Path) -> Path:
     return path
 
 
-def load_system(system: str | Path = "passenger_car", overrides: Sequence[str] = ()) -> System:
-    """Load a system file (built-in name or path), apply ``KEY=VALUE`` overrides, validate."""
+def load_system(system: str | Path = "passenger_car", overrides: Sequence[str] = ()) -> Any:
+    """Load a system file (built-in name or path), apply ``KEY=VALUE`` overrides, validate.
+
+    A file with a top-level ``machine`` section is a freely castered wheel on a test machine
+    (:class:`~shimmy_drake.castered_parameters.CasteredWheelSystem`, Collins 1971); any other
+    is a front axle (:class:`System`, Maas 2009).
+    """
     path = system_path(system)
     source = str(path)
     try:
         text = path.read_text()
     except OSError as error:
         raise ShimmyError(f"{source}: cannot be read: {error}") from error
-    check_tree(text, System, source)
-    result = yaml_load_typed(schema=System, data=text)
+    schema = schema_of_text(text)
+    check_tree(text, schema, source)
+    result = yaml_load_typed(schema=schema, data=text)
     result = apply_overrides(result, overrides)
     validate(result, source)
     return result
 
 
-def apply_overrides(system: System, overrides: Sequence[str]) -> System:
+def schema_of_text(text: str) -> type:
+    """The dataclass a system file's text is loaded into, by its top-level sections."""
+    from shimmy_drake.castered_parameters import CasteredWheelSystem
+
+    top = {line.split(":", 1)[0].strip() for line in text.splitlines()
+           if line and not line[0].isspace() and not line.startswith("#") and ":" in line}
+    return CasteredWheelSystem if "machine" in top else System
+
+
+def apply_overrides(system: Any, overrides: Sequence[str]) -> Any:
     """Layer ``KEY=VALUE`` strings (``axle.caster_deg=3.5``) on top of a system with a second
     ``yaml_load_typed`` (Drake's pattern for command-line overrides)."""
     for item in overrides:
@@ -199,8 +214,8 @@ def apply_overrides(system: System, overrides: Sequence[str]) -> System:
         if not sep:
             raise ShimmyError(f"--set '{item}': expected KEY=VALUE, e.g. axle.caster_deg=3.5")
         key, source = key.strip(), f"--set {item}"
-        checked = check_value(key, value.strip(), field_of(key, source), source)
-        system = yaml_load_typed(schema=System, data=yaml_dump(_nested(key, checked)),
+        checked = check_value(key, value.strip(), field_of(key, source, type(system)), source)
+        system = yaml_load_typed(schema=type(system), data=yaml_dump(_nested(key, checked)),
                                  defaults=system)
     return system
 
@@ -214,14 +229,14 @@ def _nested(key: str, value: Any) -> dict[str, Any]:
     return node
 
 
-def with_values(system: System, values: dict[str, Any], source: str = "<python>") -> System:
+def with_values(system: Any, values: dict[str, Any], source: str = "<python>") -> Any:
     """A copy of ``system`` with dotted keys set, each value checked against its rule.
 
     Fast enough for sweeps (a ``dataclasses.replace`` per level); string values are read
     as numbers, as from the command line.
     """
     for key, value in values.items():
-        checked = check_value(key, value, field_of(key, source), source)
+        checked = check_value(key, value, field_of(key, source, type(system)), source)
         system = _replace(system, key.split("."), checked)
     return system
 
@@ -232,24 +247,25 @@ def _replace(node: Any, path: list[str], value: Any) -> Any:
     return dataclasses.replace(node, **{head: new})
 
 
-def value_of(system: System, key: str) -> Any:
+def value_of(system: Any, key: str) -> Any:
     """The value of a dotted key, e.g. ``value_of(system, "tyre.belt.mass")``."""
-    field_of(key, "<python>")
+    field_of(key, "<python>", type(system))
     node: Any = system
     for part in key.split("."):
         node = getattr(node, part)
     return node
 
 
-def field_of(key: str, source: str) -> dataclasses.Field:
+def field_of(key: str, source: str, schema: type = System) -> dataclasses.Field:
     """The dataclass field of a dotted key; an error lists the keys when it is unknown."""
-    cls: Any = System
+    cls: Any = schema
     parameter = None
     for part in key.split("."):
         fields = {f.name: f for f in dataclasses.fields(cls)} if cls else {}
         if part not in fields:
             raise ShimmyError(
-                f"{source}: unknown key '{key}'; known keys: {', '.join(parameter_keys())}"
+                f"{source}: unknown key '{key}'; known keys: "
+                f"{', '.join(parameter_keys(schema))}"
             )
         parameter = fields[part]
         cls = _section_type(cls, part)
@@ -281,14 +297,14 @@ def _walk_keys(cls: type, prefix: str) -> Iterator[str]:
             yield from _walk_keys(nested, f"{prefix}{f.name}.")
 
 
-def validate(system: System, source: str = "<python>") -> None:
+def validate(system: Any, source: str = "<python>") -> None:
     """Check every value against its rule; the error names source, key, value and rule."""
-    for key in parameter_keys():
-        check_value(key, value_of(system, key), field_of(key, source), source)
+    for key in parameter_keys(type(system)):
+        check_value(key, value_of(system, key), field_of(key, source, type(system)), source)
 
 
-def axis_label(key: str) -> str:
+def axis_label(key: str, schema: type = System) -> str:
     """``"epsilon: axle.caster_deg [deg]"``: symbol, key and unit of a parameter, for plots."""
-    metadata = field_of(key, "<plot>").metadata
+    metadata = field_of(key, "<plot>", schema).metadata
     symbol, unit = metadata.get("symbol", ""), metadata.get("unit", "")
     return f"{symbol}: {key} [{unit}]" if symbol else key

@@ -30,7 +30,7 @@ def parse_axis(text: str, option: str, system: System) -> tuple[str, np.ndarray]
         raise ShimmyError(f"{option} '{text}': expected KEY=START:STOP:N with N >= 2, "
                           "e.g. axle.caster_deg=-20:20:201") from error
     key = key.strip()
-    field_of(key, option)
+    field_of(key, option, type(system))
     for value in (start, stop):  # the rule holds at both ends, so everywhere between
         with_values(system, {key: value}, source=f"{option} {text}")
     return key, np.linspace(start, stop, count)

@@ -92,7 +92,8 @@ def modal_analysis(a_matrix: np.ndarray, state_names: tuple[str, ...]) -> ModalA
     order = np.lexsort((values.imag, -values.real))
     values, left, right = values[order], left[:, order], right[:, order]
     suspension = [state_names.index(s) for s in SUSPENSION_STATES if s in state_names]
-    y_index, psi_index = state_names.index("y_a"), state_names.index("psi_a")
+    psi_index = state_names.index("psi_a")
+    y_index = state_names.index("y_a") if "y_a" in state_names else None
     floor = _real_floor(values)
     modes = []
     for i, value in enumerate(values):
@@ -100,7 +101,8 @@ def modal_analysis(a_matrix: np.ndarray, state_names: tuple[str, ...]) -> ModalA
             continue
         weight = np.abs(left[:, i].conj() * right[:, i])
         vector = right[:, i]
-        ratio = _ratio(vector[psi_index], vector[y_index], np.linalg.norm(vector))
+        ratio = (complex(np.nan, np.nan) if y_index is None
+                 else _ratio(vector[psi_index], vector[y_index], np.linalg.norm(vector)))
         modes.append(Mode(
             kind="tyre",
             eigenvalue=complex(value),

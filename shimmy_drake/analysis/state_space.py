@@ -29,12 +29,11 @@ import numpy as np
 from pydrake.autodiffutils import AutoDiffXd, ExtractGradient, InitializeAutoDiff
 from pydrake.multibody.tree import JacobianWrtVariable
 
-from shimmy_drake.derived import steered_body
 from shimmy_drake.diagrams import FrontAxleModel
 from shimmy_drake.parameters import System, with_values
 
 SPRING_KEYS = ("axle.lateral_stiffness", "axle.yaw_stiffness",
-               "axle.lateral_damping", "axle.yaw_damping")
+               "axle.lateral_damping", "axle.yaw_damping", "machine.pivot_damping")
 _BELT_BODY = ("mass", "yaw_inertia", "camber_inertia", "spin_inertia")
 # Rows of Drake's spatial velocity Jacobian [w_x, w_y, w_z, v_x, v_y, v_z] in rim-motion
 # order [y_r, psi_r, gamma_r]: v_y, w_z, w_x.
@@ -68,10 +67,9 @@ class StateMatrixGrid:
             self._tyre_context, [AutoDiffXd(0.0)] * 6)
 
     def body(self, system: System) -> tuple[np.ndarray, np.ndarray]:
-        """M (2 x 2) and J (3 x 2) of the plant with the parameters of ``system``."""
+        """M (n_q x n_q) and J (3 x n_q) of the plant with the parameters of ``system``."""
         axle = self.model.axle
-        body = steered_body(system, include_belt=self.model.tyre.rigid_wheel)
-        axle.set_parameters(self._plant_context, system.axle, body)
+        axle.configure(self._plant_context, system, self.model.tyre.rigid_wheel)
         plant = axle.plant
         M = plant.CalcMassMatrix(self._plant_context)
         jacobian = plant.CalcJacobianSpatialVelocity(
@@ -79,12 +77,9 @@ class StateMatrixGrid:
             plant.world_frame(), plant.world_frame())
         return M, jacobian[_RIM_ROWS]
 
-    @staticmethod
-    def springs(system: System) -> tuple[np.ndarray, np.ndarray]:
-        """C_s and K (2 x 2 each)."""
-        axle = system.axle
-        return (np.diag([axle.lateral_stiffness, axle.yaw_stiffness]),
-                np.diag([axle.lateral_damping, axle.yaw_damping]))
+    def springs(self, system: System) -> tuple[np.ndarray, np.ndarray]:
+        """C_s and K (n_q x n_q each) of the plant's springs and dampers."""
+        return self.model.axle.springs(system)
 
     def tyre(self, system: System) -> tuple[np.ndarray, ...]:
         """(A_t, B_t, C_t, D_t) of the tyre model alone, about zero state and input."""
@@ -134,11 +129,13 @@ def assemble(pieces: dict[str, list[np.ndarray]]) -> np.ndarray:
         [B_t[..., :3] @ J, B_t[..., 3:] @ J, A_t],
     ]
     batch = np.broadcast_shapes(*(block.shape[:-2] for row in blocks for block in row))
-    n_t = A_t.shape[-1]
-    A = np.zeros(batch + (4 + n_t, 4 + n_t))
-    A[..., 0:2, 2:4] = np.eye(2)
-    for (start, stop), row in zip(((2, 4), (4, 4 + n_t)), blocks, strict=True):
-        for (left, right), block in zip(((0, 2), (2, 4), (4, 4 + n_t)), row, strict=True):
+    n_q, n_t = M.shape[-1], A_t.shape[-1]
+    n = 2 * n_q + n_t
+    A = np.zeros(batch + (n, n))
+    A[..., 0:n_q, n_q:2 * n_q] = np.eye(n_q)
+    spans = ((0, n_q), (n_q, 2 * n_q), (2 * n_q, n))
+    for (start, stop), row in zip(spans[1:], blocks, strict=True):
+        for (left, right), block in zip(spans, row, strict=True):
             A[..., start:stop, left:right] = block
     return A
 

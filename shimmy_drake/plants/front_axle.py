@@ -41,7 +41,7 @@ from pydrake.multibody.tree import (
 )
 from pydrake.systems.framework import Context, DiagramBuilder
 
-from shimmy_drake.derived import SteeredBody
+from shimmy_drake.derived import SteeredBody, steered_body
 from shimmy_drake.parameters import Axle
 
 # Names of the plant's continuous state, in Drake's order [q; v].
@@ -94,6 +94,18 @@ class FrontAxle:
     axis_on_wheel: FixedOffsetFrame
 
     state_names = STATE_NAMES
+
+    def configure(self, context: Context, system, rigid_wheel: bool) -> None:
+        """Write the axle and steered-body parameters of ``system`` into the plant's Context;
+        the steered body is rim + belt for a rigid-wheel tyre model, else the rim."""
+        self.set_parameters(context, system.axle, steered_body(system, include_belt=rigid_wheel))
+
+    @staticmethod
+    def springs(system) -> tuple[np.ndarray, np.ndarray]:
+        """C_s = diag(c_ay, c_apsi) and K = diag(k_ay, k_apsi) on [y_a, psi_a]."""
+        axle = system.axle
+        return (np.diag([axle.lateral_stiffness, axle.yaw_stiffness]),
+                np.diag([axle.lateral_damping, axle.yaw_damping]))
 
     def set_parameters(self, context: Context, axle: Axle, body: SteeredBody) -> None:
         """Write axle and steered-body parameters into the plant's Context."""

@@ -71,7 +71,19 @@ STRING_PARAMETERS = (
 
 
 def string_parameter_values(system: System) -> list[float]:
-    """Values of :data:`STRING_PARAMETERS`: V, C_Falpha, sigma (eq. 2.43 when absent), t_p, a, R."""
+    """Values of :data:`STRING_PARAMETERS`: V, C_Falpha, sigma (eq. 2.43 when absent), t_p, a, R.
+
+    For a castered wheel (Collins) they come from the string constants of eq. 21-24:
+    sigma = 1/c_v, a = h, C_Falpha = U_1 (h + 1/c_v) = k_1 (h + 1/c_v), t_p = U_2 / C_Falpha,
+    R = 0 (the pivot is vertical: camber does not enter).
+    """
+    from shimmy_drake.castered_parameters import CasteredWheelSystem, string_constants
+
+    if isinstance(system, CasteredWheelSystem):
+        k = string_constants(system)
+        h = system.tyre.half_contact_length
+        cornering = k["U_1"] * (h + 1.0 / k["c_v"])
+        return [system.speed, cornering, 1.0 / k["c_v"], k["U_2"] / cornering, h, 0.0]
     tyre = system.tyre
     return [
         system.speed, tyre.cornering_stiffness, relaxation_length(system),

@@ -50,12 +50,18 @@ def VonSchlippeTyre_(T):
             F_y = C_Falpha / (sigma + a) ((y_1 + y_2)/2 - y_c)
             M_z = C_Malpha (psi_c - (y_1 - y_2) / (2a)),   C_Malpha = -t_p C_Falpha
 
-        Context parameters as the straight tangent model: V, C_Falpha, sigma, t_p, a, R.
+        Context parameters as the straight tangent model, V, C_Falpha, sigma, t_p, a, R, and
+        a lateral damping c_L [N s/m] of the deflection Delta = (y_1 + y_2)/2 - y_c, which
+        adds c_L dDelta/dt to F_y (Collins sec. IV; zero for the thesis's tyres).
         """
 
-        PARAMETERS = STRING_PARAMETERS
-        parameter_values = staticmethod(string_parameter_values)
+        PARAMETERS = STRING_PARAMETERS + ("lateral_damping",)
         rigid_wheel = True
+
+        @staticmethod
+        def parameter_values(system) -> list[float]:
+            damping = getattr(system.tyre, "lateral_damping", 0.0)
+            return string_parameter_values(system) + [damping]
 
         @classmethod
         def from_system(cls, system: System):
@@ -65,7 +71,8 @@ def VonSchlippeTyre_(T):
             LeafSystem_[T].__init__(self, converter)
             self._order = int(order)
             self.state_names = string_state_names(self._order)
-            self._declare_tyre_interface(T, parameters, self._order + 1, self._calc_rim_force)
+            self._declare_tyre_interface(T, parameters, self._order + 1, self._calc_rim_force,
+                                         feedthrough=True)
 
         def _construct_copy(self, other, converter=None):
             Impl._construct(self, other._defaults, other._order, converter=converter)
@@ -74,24 +81,29 @@ def VonSchlippeTyre_(T):
             tau = 2.0 * p["half_contact_length"] / p["speed"]  # eq. 2.8
             return string_polynomials(self._order, tau, p["relaxation_length"] / p["speed"])
 
-        def DoCalcTimeDerivatives(self, context, derivatives):
+        def _evaluate(self, context) -> tuple:
+            """Parameters, contact motion, z and its derivatives up to order n + 1."""
             p = self.parameters(context)
             contact = rigid_wheel_contact(self.get_input_port(0).Eval(context), p["loaded_radius"])
             z = context.get_continuous_state_vector().CopyToVector()
             _, q = self._polynomials(p)
             drive = contact.y + (p["relaxation_length"] + p["half_contact_length"]) * contact.psi
             highest = (drive - sum(q[k] * z[k] for k in range(self._order + 1))) / q[-1]
-            derivatives.get_mutable_vector().SetFromVector(np.append(z[1:], highest))
+            return p, contact, np.append(z, highest)
+
+        def DoCalcTimeDerivatives(self, context, derivatives):
+            _, _, z = self._evaluate(context)
+            derivatives.get_mutable_vector().SetFromVector(z[1:])
 
         def _calc_rim_force(self, context, output):
-            p = self.parameters(context)
-            contact = rigid_wheel_contact(self.get_input_port(0).Eval(context), p["loaded_radius"])
-            z = context.get_continuous_state_vector().CopyToVector()
+            p, contact, z = self._evaluate(context)
             coefficients, _ = self._polynomials(p)
             mean = sum(c * z[k] for k, c in enumerate(coefficients) if k % 2 == 0)  # (y1+y2)/2
             half_gap = sum(c * z[k] for k, c in enumerate(coefficients) if k % 2 == 1)
+            d_mean = sum(c * z[k + 1] for k, c in enumerate(coefficients) if k % 2 == 0)
             sigma_a = p["relaxation_length"] + p["half_contact_length"]
-            lateral_force = p["cornering_stiffness"] / sigma_a * (mean - contact.y)
+            lateral_force = (p["cornering_stiffness"] / sigma_a * (mean - contact.y)
+                             + p["lateral_damping"] * (d_mean - contact.dy))
             moment = -p["pneumatic_trail"] * p["cornering_stiffness"] * (
                 contact.psi - half_gap / p["half_contact_length"])
             output.SetFromVector(contact_load_on_rim(lateral_force, moment, p["loaded_radius"]))
