@@ -151,3 +151,29 @@ def plot_least_damped(m, system_name: str, tyre: str):
     axis.set_title(f"{system_name}\n{tyre_label(tyre)} tyre: frequency [Hz] of the least "
                    f"damped suspension mode, V = {m.speed:g} m/s")
     return figure
+
+
+def plot_amplitude_ratio(m: StabilityMap, system_name: str, speed_index: int = 0,
+                         boundary=None, label: str = ""):
+    """Contours of the ratio of successive peaks |A_{m+1}/A_m| of the least damped
+    oscillation (Collins figs 5-6); the ratio 1 is the stability boundary, drawn thick.
+    ``boundary`` = (x, y) points of another boundary (e.g. the exact delay), dashed."""
+    figure, axis = plt.subplots(figsize=(8, 6.5))
+    ratio = m.amplitude_ratio[speed_index]
+    levels = [0.2, 0.4, 0.6, 0.8, 0.9, 1.1, 1.2]
+    lines = axis.contour(m.x_values, m.y_values, ratio, levels=levels, colors="tab:blue",
+                         linewidths=0.9)
+    axis.clabel(lines, fontsize=7, fmt="%.1f")
+    axis.contour(m.x_values, m.y_values, ratio, levels=[1.0], colors="black", linewidths=2.5)
+    axis.contourf(m.x_values, m.y_values, (~m.stable[speed_index]).astype(float),
+                  levels=[0.5, 1.5], colors=["0.85"])
+    axis.plot([], [], color="black", linewidth=2.5, label="|A_m+1 / A_m| = 1 (boundary)")
+    axis.fill([], [], color="0.85", label="unstable")
+    if boundary is not None:
+        axis.plot(*boundary, "k.", markersize=4, label=label or "other boundary")
+    axis.legend(loc="upper right", fontsize="small")
+    axis.set_xlabel(axis_label(m.x_key))
+    axis.set_ylabel(axis_label(m.y_key))
+    axis.set_title(f"{system_name}\n{tyre_label(m.tyre)} tyre: amplitude ratio of successive "
+                   "peaks")
+    return figure

@@ -303,8 +303,16 @@ def validate(system: Any, source: str = "<python>") -> None:
         check_value(key, value_of(system, key), field_of(key, source, type(system)), source)
 
 
-def axis_label(key: str, schema: type = System) -> str:
-    """``"epsilon: axle.caster_deg [deg]"``: symbol, key and unit of a parameter, for plots."""
-    metadata = field_of(key, "<plot>", schema).metadata
-    symbol, unit = metadata.get("symbol", ""), metadata.get("unit", "")
-    return f"{symbol}: {key} [{unit}]" if symbol else key
+def axis_label(key: str) -> str:
+    """``"epsilon: axle.caster_deg [deg]"``: symbol, key and unit of a parameter of either
+    kind of system file, for plots."""
+    from shimmy_drake.castered_parameters import CasteredWheelSystem
+
+    for schema in (System, CasteredWheelSystem):
+        try:
+            metadata = field_of(key, "<plot>", schema).metadata
+        except ShimmyError:
+            continue
+        symbol, unit = metadata.get("symbol", ""), metadata.get("unit", "")
+        return f"{symbol}: {key} [{unit}]" if symbol else key
+    return key

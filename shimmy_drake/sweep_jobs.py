@@ -7,9 +7,10 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from shimmy_drake.analysis.maps import StabilityMap, stability_map
+from shimmy_drake.castered_parameters import CasteredWheelSystem
 from shimmy_drake.diagrams import build_front_axle
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.map_plots import plot_max_real
+from shimmy_drake.map_plots import plot_amplitude_ratio, plot_max_real
 from shimmy_drake.output import save_figure, write_csv, write_npz
 from shimmy_drake.parameters import System, field_of, with_values
 from shimmy_drake.progress import Progress
@@ -53,15 +54,19 @@ def write_map(m: StabilityMap, system: System, out: Path) -> list[Path]:
     paths = [write_npz(out / f"map_{m.tyre}.npz", x_key=np.array(m.x_key),
                        x_values=m.x_values, y_key=np.array(m.y_key), y_values=m.y_values,
                        speeds=m.speeds, max_real=m.max_real, monotonic=m.monotonic,
-                       stable=m.stable)]
+                       stable=m.stable, amplitude_ratio=m.amplitude_ratio,
+                       frequency_hz=m.frequency_hz)]
     rows = [[m.speeds[s], m.y_values[j], m.x_values[i], m.max_real[s, j, i],
-             bool(m.stable[s, j, i]), bool(m.monotonic[s, j, i])]
+             bool(m.stable[s, j, i]), bool(m.monotonic[s, j, i]), m.amplitude_ratio[s, j, i],
+             m.frequency_hz[s, j, i]]
             for s, j, i in np.ndindex(m.max_real.shape)]
     paths.append(write_csv(out / f"map_{m.tyre}.csv",
                            ["speed_m_s", m.y_key, m.x_key, "max_real_1_s", "stable",
-                            "monotonic"], rows))
+                            "monotonic", "amplitude_ratio", "frequency_hz"], rows))
+    castered = isinstance(system, CasteredWheelSystem)
     for s, speed in enumerate(m.speeds):
-        figure = plot_max_real(m, system, s)
+        figure = (plot_amplitude_ratio(m, system.name, s) if castered
+                  else plot_max_real(m, system, s))
         paths.append(save_figure(figure, out / f"map_{m.tyre}_{speed:g}ms.png"))
         plt.close(figure)
     return paths

@@ -41,6 +41,10 @@ class StabilityMap:
     speeds: np.ndarray  # [m/s]; the system's speed when speed is an axis
     max_real: np.ndarray  # (speeds, y, x)
     monotonic: np.ndarray  # (speeds, y, x) bool
+    # The least damped oscillatory ("prominent") root: ratio of successive peaks
+    # exp(pi Re/|Im|) (Collins sec. VI) and frequency [Hz]; NaN where no root oscillates.
+    amplitude_ratio: np.ndarray = None
+    frequency_hz: np.ndarray = None
 
     @property
     def stable(self) -> np.ndarray:
@@ -55,16 +59,31 @@ class StabilityMap:
             "speeds": self.speeds.tolist(),
             "max_real": self.max_real.tolist(), "stable": self.stable.tolist(),
             "monotonic": self.monotonic.tolist(),
+            "amplitude_ratio": _nulls(self.amplitude_ratio),
+            "frequency_hz": _nulls(self.frequency_hz),
         }
 
 
-def row_summary(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Largest real part and monotonic-instability flag of each matrix of a stack."""
+def _nulls(array: np.ndarray) -> list:
+    """Nested lists with None where NaN (JSON has no NaN)."""
+    return np.where(np.isfinite(array), array, None).tolist()
+
+
+def row_summary(A: np.ndarray) -> tuple[np.ndarray, ...]:
+    """For each matrix of a stack: largest real part, monotonic-instability flag, and the
+    amplitude ratio and frequency [Hz] of the least damped oscillatory root."""
     values = np.linalg.eigvals(A)
     index = np.argmax(values.real, axis=-1)
     least_stable = np.take_along_axis(values, index[..., None], axis=-1)[..., 0]
     is_real = np.abs(least_stable.imag) <= _REAL_FRACTION * np.abs(least_stable)
-    return least_stable.real, is_real & (least_stable.real > 0.0)
+    oscillatory = np.where(values.imag > _REAL_FRACTION * np.abs(values), values.real, -np.inf)
+    prominent = np.take_along_axis(values, np.argmax(oscillatory, axis=-1)[..., None],
+                                   axis=-1)[..., 0]
+    has = np.isfinite(np.max(oscillatory, axis=-1))
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        ratio = np.where(has, np.exp(np.pi * prominent.real / np.abs(prominent.imag)), np.nan)
+    frequency = np.where(has, np.abs(prominent.imag) / (2.0 * np.pi), np.nan)
+    return least_stable.real, is_real & (least_stable.real > 0.0), ratio, frequency
 
 
 def stability_map(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str, np.ndarray],
@@ -97,7 +116,8 @@ def stability_map(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str
                     continue
                 block = assemble(_rows(pieces, s, todo))
                 A = np.broadcast_to(block, (todo.size, shape[2]) + block.shape[-2:])
-                state.max_real[s, todo], state.monotonic[s, todo] = row_summary(A)
+                (state.max_real[s, todo], state.monotonic[s, todo],
+                 state.amplitude_ratio[s, todo], state.frequency_hz[s, todo]) = row_summary(A)
                 for j in todo:
                     state.done[s, j] = True
                     if on_row is not None:
@@ -112,7 +132,8 @@ def stability_map(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str
     if partial is not None and partial.exists():
         partial.unlink()
     return StabilityMap(model.tyre_name, model.system.name, x[0], axes[2][1], y[0], axes[1][1],
-                        speeds, state.max_real, state.monotonic)
+                        speeds, state.max_real, state.monotonic, state.amplitude_ratio,
+                        state.frequency_hz)
 
 
 def _rows(pieces: dict, s: int, rows: np.ndarray) -> dict:
@@ -133,6 +154,8 @@ def _signature(model: FrontAxleModel, axes: list) -> np.ndarray:
 class _State:
     max_real: np.ndarray
     monotonic: np.ndarray
+    amplitude_ratio: np.ndarray
+    frequency_hz: np.ndarray
     done: np.ndarray
     signature: np.ndarray
 
@@ -144,13 +167,13 @@ class _State:
                 if not np.array_equal(saved["signature"], signature):
                     raise ShimmyError(f"{partial}: partial map of another system, tyre or "
                                       "grid; delete it or run without --resume")
-                return cls(saved["max_real"], saved["monotonic"], saved["done"], signature)
-        return cls(np.full(shape, np.nan), np.zeros(shape, bool), np.zeros(shape[:2], bool),
-                   signature)
+                return cls(saved["max_real"], saved["monotonic"], saved["amplitude_ratio"],
+                           saved["frequency_hz"], saved["done"], signature)
+        return cls(np.full(shape, np.nan), np.zeros(shape, bool), np.full(shape, np.nan),
+                   np.full(shape, np.nan), np.zeros(shape[:2], bool), signature)
 
     def save(self, path: Path) -> None:
-        write_npz(path, max_real=self.max_real, monotonic=self.monotonic, done=self.done,
-                  signature=self.signature)
+        write_npz(path, **{f.name: getattr(self, f.name) for f in dataclasses.fields(self)})
 
 
 @dataclasses.dataclass(frozen=True)
