@@ -21,7 +21,7 @@ from shimmy_drake.analysis.castered import (
     exact_boundary_points,
     smiley_map,
 )
-from shimmy_drake.analysis.maps import StabilityMap, stability_map
+from shimmy_drake.analysis.maps import stability_map
 from shimmy_drake.map_plots import plot_amplitude_ratio
 from shimmy_drake.output import save_figure
 
@@ -60,11 +60,10 @@ def figures_5_to_7(out: Path) -> None:
     frequency_figure, frequency_axes = plt.subplots(1, 2, figsize=(13, 5))
     for load, axis in zip(LOADS, frequency_axes, strict=True):
         system = load_system(f"collins_18x5.5_{load}")
-        max_real, ratio, frequency = smiley_map(system, TRAIL[1], SPEED[1])
-        smiley = StabilityMap("stretched_string", system.name, TRAIL[0], TRAIL[1], SPEED[0],
-                              SPEED[1], np.array([system.speed]), max_real[None],
-                              np.zeros((1,) + ratio.shape, bool), ratio[None], frequency[None])
-        approximate = boundary_crossings(ratio, frequency, TRAIL[1], SPEED[1])
+        smiley, discarded = smiley_map(system, TRAIL, SPEED)
+        print(f"{load}: Smiley's false positive root discarded at {discarded} grid points")
+        approximate = boundary_crossings(smiley.amplitude_ratio[0], smiley.frequency_hz[0],
+                                         TRAIL[1], SPEED[1])
         # seeds for the exact boundary from a tenth-order Pade model, refined by eq. 20
         fine = stability_map(build_front_axle(with_values(system, {"tyre.pade_order": 10}),
                                               "stretched_string"), TRAIL, SPEED)

@@ -43,6 +43,9 @@ def _parser() -> argparse.ArgumentParser:
     _system_options(modes)
     modes.add_argument("--tyre", required=True, choices=all_tyre_names(), help="tyre model")
     modes.add_argument("--json", action="store_true", help="print one JSON document")
+    modes.add_argument("--delay", choices=("pade", "smiley"), default="pade",
+                       help="castered stretched string: the delay 2h/V by the Pade model "
+                            "(default) or by Smiley's truncated series (Collins eq. 25)")
 
     analyze = commands.add_parser(
         "analyze", help="the main job: modes and speed sweeps of every tyre model, as a report"
@@ -72,6 +75,8 @@ def _sweep_parsers(commands) -> None:
     mapping.add_argument("--json", action="store_true", help="print one JSON document")
     mapping.add_argument("--out", default="shimmy-out", type=Path,
                          help="output folder (default: ./shimmy-out)")
+    mapping.add_argument("--delay", choices=("pade", "smiley"), default="pade",
+                         help="castered stretched string: Pade model (default) or Smiley")
     mapping.add_argument("--resume", action="store_true",
                          help="continue an interrupted map from its partial file in --out")
     sweep = commands.add_parser("sweep", help="suspension modes tracked along one parameter")
@@ -140,6 +145,8 @@ def _modes(args: argparse.Namespace) -> int:
     from shimmy_drake.diagrams import build_front_axle
 
     system = _load(args)
+    if args.delay == "smiley":
+        return _smiley_modes(args, system)
     analysis = modes_at(build_front_axle(system, args.tyre))
     document = {
         "system": system.name,
@@ -164,6 +171,46 @@ def _modes(args: argparse.Namespace) -> int:
     real = [v for v in analysis.eigenvalues if abs(v.imag) == 0.0]
     if real:
         print("real eigenvalues [1/s]: " + ", ".join(f"{v.real:.4f}" for v in real))
+    return 0
+
+
+def _check_smiley(args: argparse.Namespace, system) -> None:
+    if not (isinstance(system, CasteredWheelSystem) and args.tyre == "stretched_string"):
+        raise ShimmyError("--delay smiley is for --tyre stretched_string on a castered wheel "
+                          "system (e.g. collins_18x5.5_775lb)")
+
+
+def _smiley_modes(args: argparse.Namespace, system) -> int:
+    """Roots of Smiley's quartic (Collins eq. 25), its false root discarded and reported."""
+    from shimmy_drake.analysis.castered import amplitude_ratio, smiley_roots
+
+    _check_smiley(args, system)
+    result = smiley_roots(system)
+    roots = sorted(result.roots, key=lambda r: -r.real)
+    oscillatory = [r for r in roots if r.imag > 0]
+    note = ("no false root: B4 >= 0" if result.false_root is None else
+            f"discarded the false root {result.false_root.real:.4g} 1/s of the truncated "
+            f"series (B4 = {result.leading_coefficient:.3g} < 0, Collins sec. V)")
+    document = {
+        "system": system.name, "tyre": args.tyre, "delay": "smiley", "speed": system.speed,
+        "states": [], "eigenvalues": [[float(r.real), float(r.imag)] for r in roots],
+        "modes": [{"kind": "suspension", "eigenvalue": [r.real, r.imag],
+                   "frequency_hz": r.imag / (2 * np.pi), "damping_ratio": -r.real / abs(r),
+                   "amplitude_ratio": None, "phase_deg": None,
+                   "peak_ratio": amplitude_ratio(r)} for r in oscillatory],
+        "stable": bool(max(r.real for r in roots) < 0),
+        "discarded_false_root": (None if result.false_root is None
+                                 else [result.false_root.real, result.false_root.imag]),
+        "note": note,
+    }
+    if args.json:
+        print(json.dumps(document, indent=2))
+        return 0
+    print(f"{system.name}, stretched string by Smiley's truncation, V = {system.speed:g} m/s: "
+          f"{'stable' if document['stable'] else 'UNSTABLE'}")
+    for r in roots:
+        print(f"  root {r.real:12.4f} {r.imag:+12.4f}j")
+    print(f"  {note}")
     return 0
 
 
@@ -244,8 +291,18 @@ def _map(args: argparse.Namespace) -> int:
     system = load_system(args.system, args.overrides)
     x, y = parse_axis(args.x, "--x", system), parse_axis(args.y, "--y", system)
     speeds = None if args.speed is None else _speeds(args.speed)
-    result = run_map(system, args.tyre, x, y, speeds, out=None if args.json else args.out,
-                     resume=args.resume)
+    if args.delay == "smiley":
+        from shimmy_drake.analysis.castered import smiley_map
+
+        _check_smiley(args, system)
+        if speeds is not None:
+            raise ShimmyError("--delay smiley maps at one speed: make speed an axis, or --set")
+        result, discarded = smiley_map(system, x, y)
+        print(f"Smiley: discarded the truncated series' false positive root (B4 < 0) at "
+              f"{discarded} of {result.max_real.size} grid points", file=sys.stderr)
+    else:
+        result = run_map(system, args.tyre, x, y, speeds,
+                         out=None if args.json else args.out, resume=args.resume)
     return _emit(args, result.document, lambda: write_map(result, system, args.out))
 
 

@@ -101,20 +101,24 @@ _TRACK_ROWS = (("frequency_hz", "frequency [Hz]"), ("damping_ratio", "damping ra
 def plot_mode_tracks(tracks: dict, key: str, system_name: str, speed: float | None = None):
     """Frequency, damping, amplitude ratio and phase of both suspension modes along a sweep,
     one column per mode, one line per tyre model (thesis figs 5.1-5.4)."""
-    figure, axes = plt.subplots(4, 2, sharex=True, figsize=(11, 11))
+    rows = [(attribute, label) for attribute, label in _TRACK_ROWS
+            if any(np.isfinite(getattr(t, attribute)).any() for t in tracks.values())]
+    columns = max(min(t.num_modes, 2) for t in tracks.values())
+    figure, axes = plt.subplots(len(rows), columns, sharex=True, squeeze=False,
+                                figsize=(5.5 * columns + 0.5, 2.75 * len(rows)))
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for colour, (tyre, track) in zip(colours, tracks.items(), strict=False):
-        for row, (attribute, _) in enumerate(_TRACK_ROWS):
-            for mode in range(min(track.num_modes, 2)):
+        for row, (attribute, _) in enumerate(rows):
+            for mode in range(min(track.num_modes, columns)):
                 curve = getattr(track, attribute)[:, mode]
                 if attribute == "phase_deg":  # no jumps at +-180 deg in the figure
                     curve = _unwrapped_deg(curve)
                 axes[row, mode].plot(track.values, curve, color=colour, label=tyre_label(tyre))
-    for row, (_, label) in enumerate(_TRACK_ROWS):
+    for row, (_, label) in enumerate(rows):
         axes[row, 0].set_ylabel(label)
-        for mode in range(2):
+        for mode in range(columns):
             axes[row, mode].grid(True, alpha=0.3)
-    for mode in range(2):
+    for mode in range(columns):
         axes[0, mode].set_title(f"suspension mode {mode + 1}")
         axes[1, mode].axhline(0.0, color="black", linewidth=0.8)
         axes[-1, mode].set_xlabel(axis_label(key))

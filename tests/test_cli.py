@@ -210,3 +210,43 @@ def test_map_and_sweep_write_files(capsys, tmp_path):
 def test_sweep_errors(capsys, argv, words):
     code, _, err = run(capsys, *argv)
     assert code == 2 and words in err
+
+
+def test_collins_map_json_follows_contract(capsys):
+    code, out, _ = run(capsys, "map", "--system", "collins_18x5.5_775lb", "--tyre",
+                       "point_contact", "--x", "machine.trail=0.01:0.6:31",
+                       "--y", "speed=1:60:31", "--json")
+    assert code == 0
+    document = json.loads(out)
+    jsonschema.validate(document, schema("map"))
+    stable = np.array(document["stable"])[0]
+    assert stable.shape == (31, 31) and stable.any() and not stable.all()
+    assert not stable[0, 0] and stable[-1, -1]  # short trail, low speed: shimmy
+
+
+def test_castered_modes_and_smiley_report_the_false_root(capsys):
+    code, out, _ = run(capsys, "modes", "--system", "collins_18x5.5_3100lb", "--tyre",
+                       "point_contact", "--json")
+    assert code == 0
+    document = json.loads(out)
+    jsonschema.validate(document, schema("modes"))
+    assert document["states"] == ["psi_a", "dpsi_a", "Delta", "psi_t"]
+    code, out, _ = run(capsys, "modes", "--system", "collins_18x5.5_3100lb", "--tyre",
+                       "stretched_string", "--delay", "smiley", "--set", "machine.trail=0.05",
+                       "--set", "speed=10", "--json")
+    document = json.loads(out)
+    jsonschema.validate(document, schema("modes"))
+    assert document["discarded_false_root"][0] > 1000.0 and "false root" in document["note"]
+    assert len(document["eigenvalues"]) == 3
+    code, _, err = run(capsys, "map", "--system", "collins_18x5.5_3100lb", "--tyre",
+                       "stretched_string", "--delay", "smiley", "--x",
+                       "machine.trail=0.02:0.1:3", "--y", "speed=5:20:3", "--json")
+    assert code == 0 and "discarded the truncated series' false positive root" in err
+
+
+def test_tyre_models_belong_to_their_kind_of_system(capsys):
+    code, _, err = run(capsys, "modes", "--system", "truck", "--tyre", "point_contact")
+    assert code == 2 and "not one of a front axle system" in err
+    code, _, err = run(capsys, "modes", "--system", "collins_18x5.5_775lb", "--tyre",
+                       "rigid_ring")
+    assert code == 2 and "castered wheel" in err

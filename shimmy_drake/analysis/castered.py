@@ -20,6 +20,7 @@ import numpy as np
 from numpy.polynomial import Polynomial
 from scipy.optimize import fsolve
 
+from shimmy_drake.analysis.maps import StabilityMap
 from shimmy_drake.castered_parameters import CasteredWheelSystem, string_constants
 from shimmy_drake.parameters import with_values
 from shimmy_drake.tyres.pade import pade_coefficients
@@ -97,9 +98,9 @@ def smiley_roots(system: CasteredWheelSystem) -> SmileyRoots:
     polynomial = characteristic_polynomial(system, *smiley_polynomials(t["tau"]))
     roots = polynomial.roots()
     leading = float(polynomial.coef[-1])
-    if leading >= 0.0:
-        return SmileyRoots(roots, None, leading)
     real = np.flatnonzero(np.abs(roots.imag) <= 1e-9 * np.abs(roots))
+    if leading >= 0.0 or real.size == 0:
+        return SmileyRoots(roots, None, leading)
     false = real[np.argmax(np.abs(roots[real]))]
     return SmileyRoots(np.delete(roots, false), complex(roots[false]), leading)
 
@@ -110,23 +111,28 @@ def prominent_root(roots: np.ndarray) -> complex | None:
     return None if oscillatory.size == 0 else complex(oscillatory[np.argmax(oscillatory.real)])
 
 
-def smiley_map(system: CasteredWheelSystem, trails: np.ndarray,
-               speeds: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Over (speed, trail): the largest real part of Smiley's roots (false root removed),
-    and the amplitude ratio and frequency [Hz] of the prominent root (NaN where no root
-    oscillates)."""
-    max_real = np.empty((len(speeds), len(trails)))
-    ratio = np.full_like(max_real, np.nan)
-    frequency = np.full_like(max_real, np.nan)
-    for j, speed in enumerate(speeds):
-        for i, trail in enumerate(trails):
-            point = with_values(system, {"speed": speed, "machine.trail": trail})
-            roots = smiley_roots(point).roots
-            max_real[j, i] = np.max(roots.real)
-            root = prominent_root(roots)
-            if root is not None:
-                ratio[j, i], frequency[j, i] = amplitude_ratio(root), root.imag / (2 * np.pi)
-    return max_real, ratio, frequency
+def smiley_map(system: CasteredWheelSystem, x: tuple[str, np.ndarray],
+               y: tuple[str, np.ndarray]) -> tuple[StabilityMap, int]:
+    """The map of Smiley's approximation over ``x`` and ``y`` = (key, values), and how many
+    grid points had the truncation's false positive root (B4 < 0), which is discarded:
+    largest real part, amplitude ratio and frequency of the prominent root (NaN where
+    no root oscillates)."""
+    shape = (1, len(y[1]), len(x[1]))
+    max_real, ratio, frequency = (np.full(shape, np.nan) for _ in range(3))
+    discarded = 0
+    for j, i in np.ndindex(shape[1:]):
+        point = with_values(system, {y[0]: float(y[1][j]), x[0]: float(x[1][i])})
+        result = smiley_roots(point)
+        discarded += result.false_root is not None and result.false_root.real > 0.0
+        max_real[0, j, i] = np.max(result.roots.real)
+        root = prominent_root(result.roots)
+        if root is not None:
+            ratio[0, j, i], frequency[0, j, i] = amplitude_ratio(root), root.imag / (2 * np.pi)
+    speeds = np.array([system.speed])
+    monotonic = np.zeros(shape, dtype=bool)
+    return StabilityMap("stretched_string_smiley", system.name, x[0], np.asarray(x[1]), y[0],
+                        np.asarray(y[1]), speeds, max_real, monotonic, ratio,
+                        frequency), int(discarded)
 
 
 def exact_boundary(system: CasteredWheelSystem, trail: float, speed: float,

@@ -49,15 +49,24 @@ def track_suspension_modes(
     return _tabulate(np.asarray(values, dtype=float), rows, len(rows[0]))
 
 
+# Below this modal assurance no candidate continues a mode: it has left the oscillatory
+# modes (e.g. become overdamped), and is marked absent until it returns.
+_MIN_ASSURANCE = 0.5
+
+
 def _match(previous: list[Mode], candidates: list[Mode]) -> list[Mode]:
-    """The candidate that continues each previous mode (the previous one if none is left)."""
+    """The candidate that continues each previous mode; an absent one (NaN eigenvalue) keeps
+    the previous eigenvector so that the mode can be found again later."""
+    def absent(mode: Mode) -> Mode:
+        return dataclasses.replace(mode, eigenvalue=complex(np.nan, np.nan))
+
     if not candidates:
-        return [dataclasses.replace(m, eigenvalue=complex(np.nan, np.nan)) for m in previous]
+        return [absent(m) for m in previous]
     mac = np.array([[modal_assurance(p.vector, c.vector) for c in candidates] for p in previous])
     rows, cols = linear_sum_assignment(-mac)
-    matched = {r: candidates[c] for r, c in zip(rows, cols, strict=True)}
-    return [matched.get(i, dataclasses.replace(p, eigenvalue=complex(np.nan, np.nan)))
-            for i, p in enumerate(previous)]
+    matched = {r: candidates[c] for r, c in zip(rows, cols, strict=True)
+               if mac[r, c] >= _MIN_ASSURANCE}
+    return [matched.get(i, absent(p)) for i, p in enumerate(previous)]
 
 
 def _tabulate(values: np.ndarray, rows: list[list[Mode]], width: int) -> ModeTracks:
