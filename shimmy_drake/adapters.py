@@ -12,7 +12,7 @@ from pydrake.math import RigidTransform_, RollPitchYaw_
 from pydrake.multibody.math import SpatialForce_, SpatialVelocity_
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce_
 from pydrake.multibody.tree import BodyIndex
-from pydrake.systems.framework import LeafSystem_
+from pydrake.systems.framework import BasicVector_, LeafSystem_
 from pydrake.systems.scalar_conversion import TemplateSystem
 
 from shimmy_drake.tyres.interface import RIM_FORCE, RIM_MOTION
@@ -94,3 +94,35 @@ def RimForceApplier_(T):
 
 RimMotionSensor = RimMotionSensor_[None]
 RimForceApplier = RimForceApplier_[None]
+
+
+@TemplateSystem.define("SteeringMomentPulse_")
+def SteeringMomentPulse_(T):
+    class Impl(LeafSystem_[T]):
+        """Generalized force with a moment M [N m] on one coordinate (the steering joint)
+        while start <= t < stop; Context parameters [M, start, stop], zero by default.
+        Output ``generalized_force``, for the plant's applied generalized force input."""
+
+        def _construct(self, size: int, index: int, converter=None):
+            LeafSystem_[T].__init__(self, converter)
+            self._size, self._index = int(size), int(index)
+            self.DeclareNumericParameter(BasicVector_[T](np.zeros(3)))
+            self.DeclareVectorOutputPort("generalized_force", self._size, self._calc)
+
+        def _construct_copy(self, other, converter=None):
+            Impl._construct(self, other._size, other._index, converter=converter)
+
+        def set_pulse(self, context, moment: float, start: float, stop: float) -> None:
+            context.get_mutable_numeric_parameter(0).SetFromVector([moment, start, stop])
+
+        def _calc(self, context, output):
+            moment, start, stop = context.get_numeric_parameter(0).CopyToVector()
+            force = [0.0 * moment] * self._size
+            if start <= context.get_time() < stop:
+                force[self._index] = moment
+            output.SetFromVector(force)
+
+    return Impl
+
+
+SteeringMomentPulse = SteeringMomentPulse_[None]

@@ -59,6 +59,22 @@ def _parser() -> argparse.ArgumentParser:
                          help="output folder (default: ./shimmy-out)")
     _rig_parsers(commands)
     _sweep_parsers(commands)
+    simulate = commands.add_parser("simulate", help="transient response with Drake's Simulator")
+    _system_options(simulate)
+    simulate.add_argument("--tyre", required=True, choices=all_tyre_names(), help="tyre model")
+    simulate.add_argument("--duration", type=float, default=2.0, help="[s] (default: 2)")
+    simulate.add_argument("--initial", action="append", default=[], metavar="STATE=VALUE",
+                          help="initial state, e.g. psi_a=0.01 (may repeat; SI units)")
+    simulate.add_argument("--pulse", metavar="MOMENT:START:STOP",
+                          help="steering moment pulse [N m] from START to STOP [s]")
+    simulate.add_argument("--integrator", default="runge_kutta3",
+                          help="Drake integration scheme (default: runge_kutta3)")
+    simulate.add_argument("--accuracy", type=float, default=1e-6,
+                          help="integrator target accuracy (default: 1e-6)")
+    simulate.add_argument("--samples", type=int, default=1001, help="output points")
+    simulate.add_argument("--json", action="store_true", help="print one JSON document")
+    simulate.add_argument("--out", default="shimmy-out", type=Path,
+                          help="output folder (default: ./shimmy-out)")
     return parser
 
 
@@ -318,6 +334,42 @@ def _sweep(args: argparse.Namespace) -> int:
                  lambda: write_sweep(tracks, axis[0], system, system.speed, args.out))
 
 
+def _simulate(args: argparse.Namespace) -> int:
+    from pydrake.systems.analysis import GetIntegrationSchemes
+
+    from shimmy_drake.diagrams import build_front_axle
+    from shimmy_drake.simulate_job import document, write
+    from shimmy_drake.simulation import SteeringPulse, simulate
+
+    system = _load(args)
+    duration = _positive(args.duration, "--duration", "s")
+    if args.integrator not in GetIntegrationSchemes():
+        raise ShimmyError(f"--integrator {args.integrator}: choose one of "
+                          f"{', '.join(GetIntegrationSchemes())}")
+    initial = {}
+    for item in args.initial:
+        name, sep, value = item.partition("=")
+        try:
+            initial[name.strip()] = float(value)
+        except ValueError as error:
+            raise ShimmyError(f"--initial '{item}': expected STATE=NUMBER, e.g. "
+                              "psi_a=0.01") from error
+        if not sep:
+            raise ShimmyError(f"--initial '{item}': expected STATE=NUMBER")
+    pulse = None
+    if args.pulse:
+        try:
+            pulse = SteeringPulse(*(float(v) for v in args.pulse.split(":")))
+        except (TypeError, ValueError) as error:
+            raise ShimmyError(f"--pulse '{args.pulse}': expected MOMENT:START:STOP, "
+                              "e.g. 200:0:0.01") from error
+    transient = simulate(build_front_axle(system, args.tyre), duration=duration,
+                         initial=initial, pulse=pulse, integrator=args.integrator,
+                         accuracy=args.accuracy, samples=max(args.samples, 2))
+    return _emit(args, lambda: document(transient),
+                 lambda: write(transient, system, args.tyre, args.out))
+
+
 def _speeds(text: str) -> list[float]:
     try:
         speeds = [float(v) for v in text.split(",")]
@@ -331,7 +383,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         commands = {"modes": _modes, "analyze": _analyze, "step": _step, "bode": _bode,
-                    "map": _map, "sweep": _sweep}
+                    "map": _map, "sweep": _sweep, "simulate": _simulate}
         return commands[args.command](args)
     except ShimmyError as error:
         print(f"shimmy-drake: error: {error}", file=sys.stderr)

@@ -5,7 +5,7 @@ import dataclasses
 
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, LeafSystem
 
-from shimmy_drake.adapters import RimForceApplier, RimMotionSensor
+from shimmy_drake.adapters import RimForceApplier, RimMotionSensor, SteeringMomentPulse
 from shimmy_drake.castered_parameters import CasteredWheelSystem
 from shimmy_drake.derived import steered_body
 from shimmy_drake.plants.castered_wheel import add_castered_wheel
@@ -29,6 +29,8 @@ class FrontAxleModel:
     axle: object
     tyre: LeafSystem
     state_names: tuple[str, ...]
+    # Source of a steering moment pulse (zero unless set in a Context).
+    pulse: LeafSystem = None
 
     def create_context(self, system=None) -> Context:
         """A Context at zero state with the parameters of ``system`` (default: as built)."""
@@ -65,12 +67,17 @@ def build_front_axle(system, tyre: str = "straight_tangent") -> FrontAxleModel:
                                steered_body(system, include_belt=tyre_type.rigid_wheel))
     tyre_system = builder.AddNamedSystem(tyre, tyre_type.from_system(system))
     connect_tyre(builder, plant.plant, int(plant.wheel.index()), tyre_system)
+    steering = plant.plant.num_positions() - 1  # psi_a, the last joint (y_a first if any)
+    pulse = builder.AddNamedSystem("steering_moment",
+                                   SteeringMomentPulse(plant.plant.num_velocities(), steering))
+    builder.Connect(pulse.get_output_port(0),
+                    plant.plant.get_applied_generalized_force_input_port())
     diagram = builder.Build()
     diagram.set_name(f"{plant.plant.get_name()} with {tyre} tyre")
     names = tuple(plant.state_names) + tuple(tyre_system.state_names)
     if len(names) != diagram.num_continuous_states():
         raise AssertionError("state names do not cover the diagram state")
-    return FrontAxleModel(system, tyre, diagram, plant, tyre_system, names)
+    return FrontAxleModel(system, tyre, diagram, plant, tyre_system, names, pulse)
 
 
 build_model = build_front_axle

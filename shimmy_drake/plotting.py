@@ -146,3 +146,37 @@ def plot_output_over_speeds(by_speed: dict, key: str, system_name: str) -> plt.F
                     f"{_RIG_INPUT_TEXT[first.input]} input")
     figure.tight_layout()
     return figure
+
+
+def plot_transient(transient, system_name: str, tyre: str, speed: float) -> plt.Figure:
+    """Time histories of the plant's coordinates and the tyre force, and the y_a-psi_a
+    phase portrait (when the plant has a lateral coordinate)."""
+    lateral = "y_a" in transient.states
+    figure, axes = plt.subplots(1, 2 if lateral else 1, figsize=(14 if lateral else 8, 5),
+                                squeeze=False)
+    history = axes[0, 0]
+    history.plot(transient.time, transient.states["psi_a"], label="psi_a [rad]")
+    if lateral:
+        history.plot(transient.time, transient.states["y_a"] * 10.0, label="y_a x 10 [m]")
+        portrait = axes[0, 1]
+        portrait.plot(transient.states["y_a"], transient.states["psi_a"], linewidth=0.8)
+        portrait.set_xlabel("lateral displacement y_a [m]")
+        portrait.set_ylabel("steering angle psi_a [rad]")
+        portrait.set_title("phase portrait")
+        portrait.grid(True, alpha=0.3)
+    force = history.twinx()
+    force.plot(transient.time, transient.rim_force[0] / 1000.0, color="tab:red",
+               linewidth=0.7, alpha=0.6, label="tyre F_y [kN]")
+    force.set_ylabel("tyre lateral force on the rim F_y [kN]", color="tab:red")
+    history.set_xlabel("time [s]")
+    history.set_ylabel("axle coordinates")
+    history.grid(True, alpha=0.3)
+    lines = history.get_legend_handles_labels()[0] + force.get_legend_handles_labels()[0]
+    history.legend(lines, [line.get_label() for line in lines], fontsize="small")
+    fitted, linear = transient.fitted, transient.linear
+    note = "" if fitted is None else (
+        f"\nfitted {fitted.growth_rate:+.3f} 1/s at {fitted.frequency_hz:.2f} Hz; linear "
+        f"{linear.growth_rate:+.3f} 1/s at {linear.frequency_hz:.2f} Hz")
+    history.set_title(f"{system_name}\n{tyre_label(tyre)} tyre, V = {speed:g} m/s{note}")
+    figure.tight_layout()
+    return figure
