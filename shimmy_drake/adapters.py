@@ -33,6 +33,7 @@ def RimMotionSensor_(T):
         def _construct(self, body_index: int, converter=None):
             LeafSystem_[T].__init__(self, converter)
             self._body_index = int(body_index)
+            self._roll_pitch_yaw = RollPitchYaw_[T]  # looked up once: it is on the hot path
             self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform_[T]()]))
             self.DeclareAbstractInputPort(
                 "body_spatial_velocities", AbstractValue.Make([SpatialVelocity_[T]()])
@@ -45,7 +46,7 @@ def RimMotionSensor_(T):
         def _calc_rim_motion(self, context, output):
             pose = self.get_input_port(0).Eval(context)[self._body_index]
             velocity = self.get_input_port(1).Eval(context)[self._body_index]
-            rpy = RollPitchYaw_[T](pose.rotation())
+            rpy = self._roll_pitch_yaw(pose.rotation())
             rpy_rate = rpy.CalcRpyDtFromAngularVelocityInParent(velocity.rotational())
             output.SetFromVector([
                 pose.translation()[1], rpy.yaw_angle(), rpy.roll_angle(),
@@ -67,6 +68,11 @@ def RimForceApplier_(T):
         def _construct(self, body_index: int, converter=None):
             LeafSystem_[T].__init__(self, converter)
             self._body_index = int(body_index)
+            # One force object, updated in place on the hot path.
+            self._force = ExternallyAppliedSpatialForce_[T]()
+            self._force.body_index = BodyIndex(self._body_index)
+            self._force.p_BoBq_B = np.zeros(3)
+            self._spatial_force = SpatialForce_[T]
             self.DeclareVectorInputPort("rim_force", len(RIM_FORCE))
             self.DeclareAbstractOutputPort(
                 "spatial_forces",
@@ -80,14 +86,11 @@ def RimForceApplier_(T):
         def _calc_spatial_forces(self, context, output):
             lateral_force, roll_moment, yaw_moment = self.get_input_port(0).Eval(context)
             zero = 0.0 * lateral_force
-            force = ExternallyAppliedSpatialForce_[T]()
-            force.body_index = BodyIndex(self._body_index)
-            force.p_BoBq_B = np.zeros(3)
-            force.F_Bq_W = SpatialForce_[T](
+            self._force.F_Bq_W = self._spatial_force(
                 tau=np.array([roll_moment, zero, yaw_moment]),
                 f=np.array([zero, lateral_force, zero]),
             )
-            output.set_value([force])
+            output.set_value([self._force])
 
     return Impl
 
@@ -117,9 +120,11 @@ def SteeringMomentPulse_(T):
 
         def _calc(self, context, output):
             moment, start, stop = context.get_numeric_parameter(0).CopyToVector()
+            if not start <= context.get_time() < stop:
+                output.SetZero()
+                return
             force = [0.0 * moment] * self._size
-            if start <= context.get_time() < stop:
-                force[self._index] = moment
+            force[self._index] = moment
             output.SetFromVector(force)
 
     return Impl

@@ -116,6 +116,7 @@ class TyreSystem:
         if len(defaults) != len(self.PARAMETERS):
             raise ValueError(f"expected {len(self.PARAMETERS)} parameters, got {len(defaults)}")
         self._defaults = np.asarray(defaults, dtype=float)
+        self._float = T is float  # float vectors can be read without a copy
         self.DeclareNumericParameter(BasicVector_[T](self._defaults))
         self.DeclareVectorInputPort("rim_motion", len(RIM_MOTION))
         self.DeclareContinuousState(num_states)
@@ -128,7 +129,8 @@ class TyreSystem:
 
     def parameters(self, context) -> dict[str, Any]:
         """The tyre's Context parameters by name (``speed``, ``cornering_stiffness``, ...)."""
-        values = context.get_numeric_parameter(0).CopyToVector()
+        vector = context.get_numeric_parameter(0)
+        values = vector.value() if self._float else vector.CopyToVector()
         return dict(zip(self.PARAMETERS, values, strict=True))
 
     def set_parameters(self, context, system: System) -> None:
