@@ -13,20 +13,12 @@ import argparse
 import time
 
 import numpy as np
+from timing import best
 
 from shimmy_drake import build_front_axle, load_system, state_matrix, with_values
 from shimmy_drake.analysis.maps import stability_map
 from shimmy_drake.analysis.state_space import StateMatrixGrid
 from shimmy_drake.tyres import tyre_names
-
-
-def best(function, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def main() -> None:

@@ -8,22 +8,13 @@ The issue's target is a ratio <= 3 for the straight tangent and rigid ring truck
 """
 
 import argparse
-import time
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from timing import best
 
 from shimmy_drake import build_front_axle, load_system, state_matrix
 from shimmy_drake.simulation import simulate
-
-
-def best(function, repeat: int) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def main() -> None:

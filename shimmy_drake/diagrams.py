@@ -80,8 +80,6 @@ def build_front_axle(system, tyre: str = "straight_tangent") -> FrontAxleModel:
     return FrontAxleModel(system, tyre, diagram, plant, tyre_system, names, pulse)
 
 
-build_model = build_front_axle
-
 
 def connect_tyre(builder: DiagramBuilder, plant, body_index: int, tyre: LeafSystem) -> None:
     """Close the loop plant -> rim motion -> tyre -> rim force -> plant for one body."""

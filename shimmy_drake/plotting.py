@@ -8,6 +8,7 @@ import numpy as np  # noqa: E402
 
 from shimmy_drake.analysis.modes import ModalAnalysis  # noqa: E402
 from shimmy_drake.analysis.tracking import ModeTracks  # noqa: E402
+from shimmy_drake.rig import INPUT_UNITS  # noqa: E402
 from shimmy_drake.tyres import tyre_label  # noqa: E402
 
 _MODE_STYLES = ("-", "--")
@@ -59,7 +60,6 @@ def _colours() -> list[str]:
 _RIG_INPUT_TEXT = {"side_slip": "side slip", "yaw": "yaw", "turn_slip": "turn slip"}
 _LOAD_LABELS = {"Fy": "lateral force F_y [N]", "Mx": "overturning moment M_x [N m]",
                 "Mz": "self aligning moment M_z [N m]"}
-_PER_INPUT = {"side_slip": "rad", "yaw": "rad", "turn_slip": "1/m"}
 
 
 def plot_step_responses(responses: list, system_name: str) -> plt.Figure:
@@ -91,7 +91,7 @@ def plot_bode(responses: list, system_name: str, exact=None) -> plt.Figure:
     from shimmy_drake.analysis.rig_response import OUTPUTS
 
     first = responses[0]
-    unit = _PER_INPUT[first.input]
+    unit = INPUT_UNITS[first.input]
     figure, axes = plt.subplots(2, 3, sharex=True, figsize=(14, 7))
     curves = [(r, tyre_label(r.tyre), "-") for r in responses]
     if exact is not None:
@@ -139,7 +139,7 @@ def plot_output_over_speeds(by_speed: dict, key: str, system_name: str) -> plt.F
             axes[r, column].grid(True, which="both", alpha=0.3)
     first = by_speed[speeds[0]][0]
     unit = "N" if key == "Fy" else "N m"
-    axes[0, 0].set_ylabel(f"|{key[0]}_{key[1]}| [{unit}/{_PER_INPUT[first.input]}]")
+    axes[0, 0].set_ylabel(f"|{key[0]}_{key[1]}| [{unit}/{INPUT_UNITS[first.input]}]")
     axes[1, 0].set_ylabel("phase [deg]")
     axes[0, 0].legend(fontsize="small")
     figure.suptitle(f"{system_name}: {_LOAD_LABELS[key].split(' [')[0]}, "
