@@ -25,9 +25,10 @@ def main(out: Path) -> None:
         for mode in analysis.modes:
             print(f"  {mode.kind}: {mode.frequency_hz:.3f} Hz, damping {mode.damping_ratio:.4f},"
                   f" eta {mode.amplitude_ratio:.3f} rad/m, xi {mode.phase_deg:.1f} deg")
-        analyses, tracks = speed_sweep(model, speeds)
-        crossings = critical_speeds(model, speeds, analyses)
-        print("  stability changes at:", [f"{v:.2f} m/s" for v, _ in crossings] or "none")
+        _, tracks = speed_sweep(model, speeds)
+        crossings = critical_speeds(model, speeds, tracks)
+        print("  suspension mode damping crosses zero at:",
+              [f"{c.speed:.2f} m/s (mode {c.mode})" for c in crossings] or "none")
         figure = plot_speed_sweep({"straight_tangent": tracks}, model.system.name)
         print(save_figure(figure, out / f"{name}_speed_sweep.png"))
         plt.close(figure)
