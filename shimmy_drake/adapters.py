@@ -7,6 +7,7 @@ every plant, so every tyre model works on every plant.
 """
 
 import numpy as np
+from pydrake.autodiffutils import AutoDiffXd
 from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform_, RollPitchYaw_
 from pydrake.multibody.math import SpatialForce_, SpatialVelocity_
@@ -99,35 +100,63 @@ RimMotionSensor = RimMotionSensor_[None]
 RimForceApplier = RimForceApplier_[None]
 
 
-@TemplateSystem.define("SteeringMomentPulse_")
-def SteeringMomentPulse_(T):
+# Float and AutoDiff only: the friction and free play branch on values, so Drake treats the
+# output as depending on the input (it does) without a symbolic analysis.
+@TemplateSystem.define("SteeringMoments_", T_list=(float, AutoDiffXd))
+def SteeringMoments_(T):
     class Impl(LeafSystem_[T]):
-        """Generalized force with a moment M [N m] on one coordinate (the steering joint)
-        while start <= t < stop; Context parameters [M, start, stop], zero by default.
-        Output ``generalized_force``, for the plant's applied generalized force input."""
+        """Generalized force on the steering coordinate psi_a from the kingpin and a pulse:
 
-        def _construct(self, size: int, index: int, converter=None):
+        - a steering moment pulse M [N m] while start <= t < stop;
+        - Coulomb friction, smoothed: -M_f tanh(dpsi_a / w);
+        - free play delta [rad]: the steering spring c_apsi (a ``RevoluteSpring``, linear)
+          acts only beyond +-delta/2, so this adds +c_apsi clip(psi_a, -delta/2, delta/2).
+
+        Input ``state`` (the plant's [q; v]); output ``generalized_force``. Context
+        parameters [M, start, stop, M_f, w, delta, c_apsi], zero (w = 1) by default.
+        """
+
+        PARAMETERS = ("moment", "start", "stop", "kingpin_friction", "kingpin_friction_width",
+                      "free_play", "yaw_stiffness")
+
+        def _construct(self, num_positions: int, index: int, converter=None):
             LeafSystem_[T].__init__(self, converter)
-            self._size, self._index = int(size), int(index)
-            self.DeclareNumericParameter(BasicVector_[T](np.zeros(3)))
-            self.DeclareVectorOutputPort("generalized_force", self._size, self._calc)
+            self._n, self._index = int(num_positions), int(index)
+            defaults = np.zeros(len(self.PARAMETERS))
+            defaults[self.PARAMETERS.index("kingpin_friction_width")] = 1.0
+            self.DeclareNumericParameter(BasicVector_[T](defaults))
+            self.DeclareVectorInputPort("state", 2 * self._n)
+            self.DeclareVectorOutputPort("generalized_force", self._n, self._calc)
 
         def _construct_copy(self, other, converter=None):
-            Impl._construct(self, other._size, other._index, converter=converter)
+            Impl._construct(self, other._n, other._index, converter=converter)
 
-        def set_pulse(self, context, moment: float, start: float, stop: float) -> None:
-            context.get_mutable_numeric_parameter(0).SetFromVector([moment, start, stop])
+        def set_values(self, context, **values: float) -> None:
+            """Set parameters by name (``moment=...``, ``free_play=...``)."""
+            vector = context.get_mutable_numeric_parameter(0)
+            for name, value in values.items():
+                vector[self.PARAMETERS.index(name)] = value
 
         def _calc(self, context, output):
-            moment, start, stop = context.get_numeric_parameter(0).CopyToVector()
-            if not start <= context.get_time() < stop:
-                output.SetZero()
-                return
-            force = [0.0 * moment] * self._size
+            p = dict(zip(self.PARAMETERS, context.get_numeric_parameter(0).CopyToVector(),
+                         strict=True))
+            x = self.get_input_port(0).Eval(context)
+            angle, rate = x[self._index], x[self._n + self._index]
+            moment = 0.0 * angle
+            if p["start"] <= context.get_time() < p["stop"]:
+                moment = moment + p["moment"]
+            if p["kingpin_friction"] != 0.0:
+                moment = moment - p["kingpin_friction"] * np.tanh(
+                    rate / p["kingpin_friction_width"])
+            if p["free_play"] != 0.0:
+                half = 0.5 * p["free_play"]
+                inside = angle if -half <= angle <= half else (half if angle > 0 else -half)
+                moment = moment + p["yaw_stiffness"] * inside
+            force = [0.0 * angle] * self._n
             force[self._index] = moment
             output.SetFromVector(force)
 
     return Impl
 
 
-SteeringMomentPulse = SteeringMomentPulse_[None]
+SteeringMoments = SteeringMoments_[None]

@@ -5,7 +5,7 @@ import dataclasses
 
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, LeafSystem
 
-from shimmy_drake.adapters import RimForceApplier, RimMotionSensor, SteeringMomentPulse
+from shimmy_drake.adapters import RimForceApplier, RimMotionSensor, SteeringMoments
 from shimmy_drake.castered_parameters import CasteredWheelSystem
 from shimmy_drake.derived import steered_body
 from shimmy_drake.plants.castered_wheel import add_castered_wheel
@@ -29,14 +29,13 @@ class FrontAxleModel:
     axle: object
     tyre: LeafSystem
     state_names: tuple[str, ...]
-    # Source of a steering moment pulse (zero unless set in a Context).
-    pulse: LeafSystem = None
+    # Kingpin friction, free play and a steering moment pulse (zero unless set).
+    moments: LeafSystem = None
 
     def create_context(self, system=None) -> Context:
         """A Context at zero state with the parameters of ``system`` (default: as built)."""
         context = self.diagram.CreateDefaultContext()
-        if system is not None:
-            self.set_parameters(context, system)
+        self.set_parameters(context, self.system if system is None else system)
         return context
 
     def set_parameters(self, context: Context, system) -> None:
@@ -48,6 +47,13 @@ class FrontAxleModel:
         plant_context = self.axle.plant.GetMyMutableContextFromRoot(context)
         self.axle.configure(plant_context, system, self.tyre.rigid_wheel)
         self.tyre.set_parameters(self.tyre.GetMyMutableContextFromRoot(context), system)
+        axle = getattr(system, "axle", None)
+        if axle is not None:
+            self.moments.set_values(
+                self.moments.GetMyMutableContextFromRoot(context),
+                kingpin_friction=axle.kingpin_friction,
+                kingpin_friction_width=axle.kingpin_friction_width,
+                free_play=axle.free_play, yaw_stiffness=axle.yaw_stiffness)
 
     def set_speed(self, context: Context, speed: float) -> None:
         """Set the forward speed V [m/s] in ``context``."""
@@ -68,16 +74,18 @@ def build_front_axle(system, tyre: str = "straight_tangent") -> FrontAxleModel:
     tyre_system = builder.AddNamedSystem(tyre, tyre_type.from_system(system))
     connect_tyre(builder, plant.plant, int(plant.wheel.index()), tyre_system)
     steering = plant.plant.num_positions() - 1  # psi_a, the last joint (y_a first if any)
-    pulse = builder.AddNamedSystem("steering_moment",
-                                   SteeringMomentPulse(plant.plant.num_velocities(), steering))
-    builder.Connect(pulse.get_output_port(0),
+    moments = builder.AddNamedSystem("steering_moments",
+                                     SteeringMoments(plant.plant.num_positions(), steering))
+    builder.Connect(plant.plant.get_state_output_port(), moments.get_input_port(0))
+    builder.Connect(moments.get_output_port(0),
                     plant.plant.get_applied_generalized_force_input_port())
     diagram = builder.Build()
     diagram.set_name(f"{plant.plant.get_name()} with {tyre} tyre")
     names = tuple(plant.state_names) + tuple(tyre_system.state_names)
     if len(names) != diagram.num_continuous_states():
         raise AssertionError("state names do not cover the diagram state")
-    return FrontAxleModel(system, tyre, diagram, plant, tyre_system, names, pulse)
+    model = FrontAxleModel(system, tyre, diagram, plant, tyre_system, names, moments)
+    return model
 
 
 

@@ -60,6 +60,13 @@ class Axle:
     # Steering axis offset n [m]; positive: axis ahead of the wheel centre, measured
     # horizontally at wheel-centre height.
     steering_axis_offset: float = param("n", "m", Rule.ANY, 0.0)
+    # Coulomb friction moment about the steering axis M_f [N m], smoothed as
+    # -M_f tanh(dpsi_a / w) with the width w [rad/s].
+    kingpin_friction: float = param("M_f", "N m", Rule.NON_NEGATIVE, 0.0)
+    kingpin_friction_width: float = param("w", "rad/s", Rule.POSITIVE, 0.01)
+    # Rotational free play delta [rad] of the steering: the yaw spring acts only beyond
+    # +-delta/2.
+    free_play: float = param("delta", "rad", Rule.NON_NEGATIVE, 0.0)
 
     @property
     def caster(self) -> float:
@@ -141,6 +148,12 @@ class Tyre:
     turn_slip_moment_stiffness: float = param("C_cMphi", "N m s/rad", Rule.NON_NEGATIVE)
     # Order of the Pade approximant of the Von Schlippe delay (Kluiters: 2, eq. 2.16).
     pade_order: int = param("", "", Rule.ORDER, 2)
+    # Slip law replacing the linear C_Falpha alpha' and -t_p C_Falpha alpha':
+    # "linear" (the thesis) or "fiala" (saturating at mu F_z, Blundell sec. 5.5).
+    slip_law: str = param("", "", Rule.SLIP_LAW, "linear")
+    # Friction coefficient mu [-] and vertical load F_z [N] of the Fiala law.
+    friction_coefficient: float = param("mu", "-", Rule.POSITIVE, 1.0)
+    vertical_load: float | None = optional("F_z", "N", Rule.POSITIVE)
     belt: Belt = section(Belt)
     contact_patch: ContactPatch = section(ContactPatch)
 

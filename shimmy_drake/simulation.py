@@ -63,9 +63,10 @@ def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
     diagram_context = context
+    model.set_parameters(context, model.system)
     if pulse is not None:
-        model.pulse.set_pulse(model.pulse.GetMyMutableContextFromRoot(context), pulse.moment,
-                              pulse.start, pulse.stop)
+        model.moments.set_values(model.moments.GetMyMutableContextFromRoot(context),
+                                 moment=pulse.moment, start=pulse.start, stop=pulse.stop)
     state = np.zeros(len(model.state_names))
     for name, value in initial.items():
         state[model.state_names.index(name)] = value
@@ -115,7 +116,9 @@ def fit_oscillation(time: np.ndarray, signal: np.ndarray,
         total = np.full_like(t, p[-1])
         for k in range(count):
             amplitude, rate, frequency, phase = p[4 * k:4 * k + 4]
-            total += amplitude * np.exp(rate * t) * np.cos(2 * np.pi * frequency * t + phase)
+            with np.errstate(over="ignore", invalid="ignore"):  # wild trial rates
+                total += amplitude * np.exp(rate * t) * np.cos(
+                    2 * np.pi * frequency * t + phase)
         return total
 
     fits = []

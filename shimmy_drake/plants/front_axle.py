@@ -102,10 +102,14 @@ class FrontAxle:
 
     @staticmethod
     def springs(system) -> tuple[np.ndarray, np.ndarray]:
-        """C_s = diag(c_ay, c_apsi) and K = diag(k_ay, k_apsi) on [y_a, psi_a]."""
+        """C_s = diag(c_ay, c_apsi) and K = diag(k_ay, k_apsi) on [y_a, psi_a], linearized
+        at zero: inside the free play the yaw spring does not act, and the smoothed kingpin
+        friction M_f tanh(dpsi/w) adds the damping M_f / w."""
         axle = system.axle
-        return (np.diag([axle.lateral_stiffness, axle.yaw_stiffness]),
-                np.diag([axle.lateral_damping, axle.yaw_damping]))
+        yaw_stiffness = 0.0 if axle.free_play > 0.0 else axle.yaw_stiffness
+        friction = axle.kingpin_friction / axle.kingpin_friction_width
+        return (np.diag([axle.lateral_stiffness, yaw_stiffness]),
+                np.diag([axle.lateral_damping, axle.yaw_damping + friction]))
 
     def set_parameters(self, context: Context, axle: Axle, body: SteeredBody) -> None:
         """Write axle and steered-body parameters into the plant's Context."""

@@ -22,6 +22,7 @@ from pydrake.systems.framework import BasicVector_, LeafSystem_
 
 from shimmy_drake.derived import relaxation_length
 from shimmy_drake.parameters import System
+from shimmy_drake.tyres.slip_laws import SlipLaw
 
 RIM_MOTION = ("y_r", "psi_r", "gamma_r", "dy_r", "dpsi_r", "dgamma_r")
 RIM_FORCE = ("F_y", "M_x", "M_z")
@@ -91,6 +92,11 @@ def string_parameter_values(system: System) -> list[float]:
     ]
 
 
+def slip_law_of(system) -> SlipLaw:
+    """The slip law of a system's tyre (linear for a castered wheel's Collins tyre)."""
+    return SlipLaw.from_tyre(system.tyre) if hasattr(system.tyre, "slip_law") else SlipLaw()
+
+
 class TyreSystem:
     """Mixin for tyre ``LeafSystem``s: declares the shared ports and the parameter vector.
 
@@ -107,7 +113,7 @@ class TyreSystem:
     @classmethod
     def from_system(cls, system: System):
         """The tyre model with its default Context parameters taken from ``system``."""
-        return cls(cls.parameter_values(system))
+        return cls(cls.parameter_values(system), slip_law=slip_law_of(system))
 
     def _declare_tyre_interface(
         self: LeafSystem_, T: type, defaults: Sequence[float], num_states: int,

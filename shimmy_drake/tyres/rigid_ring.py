@@ -7,6 +7,7 @@ from pydrake.systems.scalar_conversion import TemplateSystem
 from shimmy_drake.derived import contact_cornering_stiffness
 from shimmy_drake.parameters import System
 from shimmy_drake.tyres.interface import TyreSystem
+from shimmy_drake.tyres.slip_laws import SlipLaw
 
 # Weights of the turn slip moment, eq. 2.36 (values from Pacejka 2004, as in the thesis).
 TURN_SLIP_WEIGHT_1 = 1.0  # w1, tread width effect [-]
@@ -73,13 +74,14 @@ def RigidRingTyre_(T):
         state_names = POSITIONS + VELOCITIES + tuple(SLIP_LAGS)
         rigid_wheel = False
 
-        def _construct(self, parameters=None, converter=None):
+        def _construct(self, parameters=None, slip_law=None, converter=None):
             LeafSystem_[T].__init__(self, converter)
+            self.slip_law = slip_law or SlipLaw()
             self._declare_tyre_interface(T, parameters, len(self.state_names),
                                          self._calc_rim_force, feedthrough=True)
 
         def _construct_copy(self, other, converter=None):
-            Impl._construct(self, other._defaults, converter=converter)
+            Impl._construct(self, other._defaults, other.slip_law, converter=converter)
 
         def _state(self, context) -> dict:
             x = context.get_continuous_state_vector().CopyToVector()
@@ -132,9 +134,10 @@ def RigidRingTyre_(T):
             phi_moment = (TURN_SLIP_WEIGHT_1 * x["phi_prime_c"]
                           + TURN_SLIP_WEIGHT_2 * (x["phi_prime_1"] - x["phi_prime_2"]))
             C = p["contact_cornering_stiffness"]
-            F_y = C * x["alpha_prime"] + p["turn_slip_force_stiffness"] * phi_force
-            M_z = -p["pneumatic_trail"] * C * alpha_moment \
-                + p["turn_slip_moment_stiffness"] * phi_moment
+            F_y = (self.slip_law.force(x["alpha_prime"], C)
+                   + p["turn_slip_force_stiffness"] * phi_force)
+            M_z = (self.slip_law.moment(alpha_moment, C, p["pneumatic_trail"])
+                   + p["turn_slip_moment_stiffness"] * phi_moment)
             return F_y, M_z
 
         def _calc_rim_force(self, context, output):

@@ -10,6 +10,7 @@ from shimmy_drake.tyres.interface import (
     rigid_wheel_contact,
     string_parameter_values,
 )
+from shimmy_drake.tyres.slip_laws import SlipLaw
 
 
 @TemplateSystem.define("StraightTangentTyre_")
@@ -33,12 +34,13 @@ def StraightTangentTyre_(T):
         state_names = ("alpha_prime",)
         rigid_wheel = True
 
-        def _construct(self, parameters=None, converter=None):
+        def _construct(self, parameters=None, slip_law=None, converter=None):
             LeafSystem_[T].__init__(self, converter)
+            self.slip_law = slip_law or SlipLaw()
             self._declare_tyre_interface(T, parameters, 1, self._calc_rim_force)
 
         def _construct_copy(self, other, converter=None):
-            Impl._construct(self, other._defaults, converter=converter)
+            Impl._construct(self, other._defaults, other.slip_law, converter=converter)
 
         def DoCalcTimeDerivatives(self, context, derivatives):
             p = self.parameters(context)
@@ -52,8 +54,8 @@ def StraightTangentTyre_(T):
         def _calc_rim_force(self, context, output):
             p = self.parameters(context)
             alpha = context.get_continuous_state_vector()[0]
-            lateral_force = p["cornering_stiffness"] * alpha
-            moment = -p["pneumatic_trail"] * lateral_force
+            lateral_force = self.slip_law.force(alpha, p["cornering_stiffness"])
+            moment = self.slip_law.moment(alpha, p["cornering_stiffness"], p["pneumatic_trail"])
             output.SetFromVector(contact_load_on_rim(lateral_force, moment, p["loaded_radius"]))
 
     return Impl

@@ -12,9 +12,11 @@ from shimmy_drake.tyres.interface import (
     TyreSystem,
     contact_load_on_rim,
     rigid_wheel_contact,
+    slip_law_of,
     string_parameter_values,
 )
 from shimmy_drake.tyres.pade import pade_coefficients, pade_delay
+from shimmy_drake.tyres.slip_laws import SlipLaw
 
 
 def string_polynomials(order: int, tau, sigma_over_v) -> tuple[list, list]:
@@ -65,17 +67,20 @@ def VonSchlippeTyre_(T):
 
         @classmethod
         def from_system(cls, system: System):
-            return cls(cls.parameter_values(system), system.tyre.pade_order)
+            return cls(cls.parameter_values(system), system.tyre.pade_order,
+                       slip_law_of(system))
 
-        def _construct(self, parameters=None, order: int = 2, converter=None):
+        def _construct(self, parameters=None, order: int = 2, slip_law=None, converter=None):
             LeafSystem_[T].__init__(self, converter)
             self._order = int(order)
+            self.slip_law = slip_law or SlipLaw()
             self.state_names = string_state_names(self._order)
             self._declare_tyre_interface(T, parameters, self._order + 1, self._calc_rim_force,
                                          feedthrough=True)
 
         def _construct_copy(self, other, converter=None):
-            Impl._construct(self, other._defaults, other._order, converter=converter)
+            Impl._construct(self, other._defaults, other._order, other.slip_law,
+                            converter=converter)
 
         def _polynomials(self, p: dict):
             tau = 2.0 * p["half_contact_length"] / p["speed"]  # eq. 2.8
@@ -102,10 +107,13 @@ def VonSchlippeTyre_(T):
             half_gap = sum(c * z[k] for k, c in enumerate(coefficients) if k % 2 == 1)
             d_mean = sum(c * z[k + 1] for k, c in enumerate(coefficients) if k % 2 == 0)
             sigma_a = p["relaxation_length"] + p["half_contact_length"]
-            lateral_force = (p["cornering_stiffness"] / sigma_a * (mean - contact.y)
+            C, t_p = p["cornering_stiffness"], p["pneumatic_trail"]
+            # the string's slip angles, so that the slip law sees what C alpha would be
+            force_slip = (mean - contact.y) / sigma_a
+            moment_slip = contact.psi - half_gap / p["half_contact_length"]
+            lateral_force = (self.slip_law.force(force_slip, C)
                              + p["lateral_damping"] * (d_mean - contact.dy))
-            moment = -p["pneumatic_trail"] * p["cornering_stiffness"] * (
-                contact.psi - half_gap / p["half_contact_length"])
+            moment = self.slip_law.moment(moment_slip, C, t_p)
             output.SetFromVector(contact_load_on_rim(lateral_force, moment, p["loaded_radius"]))
 
     return Impl
