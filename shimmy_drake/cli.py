@@ -75,6 +75,17 @@ def _parser() -> argparse.ArgumentParser:
     simulate.add_argument("--json", action="store_true", help="print one JSON document")
     simulate.add_argument("--out", default="shimmy-out", type=Path,
                           help="output folder (default: ./shimmy-out)")
+    curves = commands.add_parser("curves", help="steady-state tyre curves on a flat-bed rig")
+    _system_options(curves, speed=False)
+    curves.set_defaults(system="passenger_car_tyre")
+    curves.add_argument("--law", default="fiala", help="slip law (default: fiala)")
+    curves.add_argument("--loads", default="200,400,600,800", metavar="KG[,KG...]",
+                        help="vertical loads [kg] (default: Blundell's 200,400,600,800)")
+    curves.add_argument("--slip", default="-10:10:81", metavar="START:STOP:N",
+                        help="slip angles [deg] (default: -10:10:81)")
+    curves.add_argument("--json", action="store_true", help="print one JSON document")
+    curves.add_argument("--out", default="shimmy-out", type=Path,
+                        help="output folder (default: ./shimmy-out)")
     return parser
 
 
@@ -370,6 +381,31 @@ def _simulate(args: argparse.Namespace) -> int:
                  lambda: write(transient, system, args.tyre, args.out))
 
 
+def _curves(args: argparse.Namespace) -> int:
+    from shimmy_drake.curves import plot_curves, steady_curves
+    from shimmy_drake.output import save_figure, write_csv
+
+    system = load_system(args.system, args.overrides)
+    try:
+        loads = [float(v) for v in args.loads.split(",")]
+    except ValueError as error:
+        raise ShimmyError(f"--loads '{args.loads}': expected KG[,KG...]") from error
+    loads = [_positive(v, "--loads", "kg") for v in loads]
+    curves = steady_curves(system, args.law, loads, parse_range(args.slip, "--slip"))
+
+    def write() -> list[Path]:
+        rows = [[load, slip, curves.lateral_force[i, k], curves.aligning_moment[i, k]]
+                for i, load in enumerate(curves.loads_kg)
+                for k, slip in enumerate(curves.slip_deg)]
+        paths = [write_csv(args.out / f"curves_{args.law}.csv",
+                           ["load_kg", "slip_deg", "Fy_N", "Mz_Nm"], rows)]
+        figure = plot_curves(curves, system.name)
+        paths.append(save_figure(figure, args.out / f"curves_{args.law}.png"))
+        return paths
+
+    return _emit(args, curves.document, write)
+
+
 def _speeds(text: str) -> list[float]:
     try:
         speeds = [float(v) for v in text.split(",")]
@@ -383,7 +419,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         commands = {"modes": _modes, "analyze": _analyze, "step": _step, "bode": _bode,
-                    "map": _map, "sweep": _sweep, "simulate": _simulate}
+                    "map": _map, "sweep": _sweep, "simulate": _simulate,
+                    "curves": _curves}
         return commands[args.command](args)
     except ShimmyError as error:
         print(f"shimmy-drake: error: {error}", file=sys.stderr)

@@ -250,3 +250,12 @@ def test_tyre_models_belong_to_their_kind_of_system(capsys):
     code, _, err = run(capsys, "modes", "--system", "collins_18x5.5_775lb", "--tyre",
                        "rigid_ring")
     assert code == 2 and "castered wheel" in err
+
+
+def test_curves_json_saturates_at_mu_m_g(capsys):
+    code, out, _ = run(capsys, "curves", "--loads", "200,800", "--slip", "-10:10:5", "--json")
+    assert code == 0
+    document = json.loads(out)
+    assert document["loads_kg"] == [200.0, 800.0] and len(document["Fy"][0]) == 5
+    assert document["Fy"][0][-1] == pytest.approx(1.0 * 200 * 9.80665)  # mu = 1, sliding
+    assert document["Fy"][0][2] == 0.0 and document["Mz"][1][3] < 0 < document["Fy"][1][3]

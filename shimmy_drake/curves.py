@@ -1,0 +1,72 @@
+"""Steady-state tyre curves on a flat-bed rig (Blundell and Harty, sec. 5.7-5.8): lateral
+force and aligning moment against slip angle at several vertical loads, for a slip law.
+
+At a steady slip angle the straight tangent tyre's deformation angle equals the slip angle
+(eq. 2.14 with all rates zero), so the curves are the slip law itself. As in Blundell's
+Fiala model, one cornering stiffness serves every load.
+"""
+
+import dataclasses
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from shimmy_drake.errors import ShimmyError
+from shimmy_drake.parameters import System
+from shimmy_drake.tyres.slip_laws import SlipLaw
+
+# Vertical loads of Blundell's rig study [kg] (sec. 5.8) and the slip range [deg].
+BLUNDELL_LOADS_KG = (200.0, 400.0, 600.0, 800.0)
+BLUNDELL_SLIP_DEG = np.linspace(-10.0, 10.0, 81)
+GRAVITY = 9.80665  # [m/s^2]
+
+
+@dataclasses.dataclass(frozen=True)
+class TyreCurves:
+    """F_y [N] and M_z [N m] over (load, slip angle)."""
+
+    law: str
+    loads_kg: np.ndarray
+    slip_deg: np.ndarray
+    lateral_force: np.ndarray
+    aligning_moment: np.ndarray
+
+    def document(self) -> dict:
+        return {"law": self.law, "loads_kg": self.loads_kg.tolist(),
+                "slip_deg": self.slip_deg.tolist(), "Fy": self.lateral_force.tolist(),
+                "Mz": self.aligning_moment.tolist()}
+
+
+def steady_curves(system: System, law: str, loads_kg=BLUNDELL_LOADS_KG,
+                  slip_deg=BLUNDELL_SLIP_DEG) -> TyreCurves:
+    """The curves of slip law ``law`` with the tyre's C_Falpha, t_p and mu."""
+    if law != "fiala":
+        raise ShimmyError(f"--law {law}: only fiala is available (magic_formula is not yet)")
+    tyre = system.tyre
+    loads, slip = np.asarray(loads_kg, float), np.radians(np.asarray(slip_deg, float))
+    force = np.empty((loads.size, slip.size))
+    moment = np.empty_like(force)
+    for i, load in enumerate(loads):
+        rule = SlipLaw(law, tyre.friction_coefficient, load * GRAVITY)
+        force[i] = [rule.force(a, tyre.cornering_stiffness) for a in slip]
+        moment[i] = [rule.moment(a, tyre.cornering_stiffness, tyre.pneumatic_trail)
+                     for a in slip]
+    return TyreCurves(law, loads, np.degrees(slip), force, moment)
+
+
+def plot_curves(curves: TyreCurves, system_name: str) -> plt.Figure:
+    """F_y and M_z against slip angle, one line per vertical load."""
+    figure, (top, bottom) = plt.subplots(1, 2, figsize=(13, 5))
+    for i, load in enumerate(curves.loads_kg):
+        label = f"F_z = {load:g} kg"
+        top.plot(curves.slip_deg, curves.lateral_force[i], label=label)
+        bottom.plot(curves.slip_deg, curves.aligning_moment[i], label=label)
+    top.set_ylabel("lateral force F_y [N]")
+    bottom.set_ylabel("aligning moment M_z [N m]")
+    for axis in (top, bottom):
+        axis.set_xlabel("slip angle [deg]")
+        axis.grid(True, alpha=0.3)
+        axis.legend(fontsize="small")
+    figure.suptitle(f"{system_name}: {curves.law} tyre model, steady state on the rig")
+    figure.tight_layout()
+    return figure
