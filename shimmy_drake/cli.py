@@ -82,7 +82,7 @@ def _parser() -> argparse.ArgumentParser:
     curves.add_argument("--loads", default="200,400,600,800", metavar="KG[,KG...]",
                         help="vertical loads [kg] (default: Blundell's 200,400,600,800)")
     curves.add_argument("--slip", default="-10:10:81", metavar="START:STOP:N",
-                        help="slip angles [deg] (default: -10:10:81)")
+                        help="slip angles [deg], e.g. --slip=-10:10:81 (the default)")
     curves.add_argument("--json", action="store_true", help="print one JSON document")
     curves.add_argument("--out", default="shimmy-out", type=Path,
                         help="output folder (default: ./shimmy-out)")

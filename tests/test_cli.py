@@ -253,7 +253,7 @@ def test_tyre_models_belong_to_their_kind_of_system(capsys):
 
 
 def test_curves_json_saturates_at_mu_m_g(capsys):
-    code, out, _ = run(capsys, "curves", "--loads", "200,800", "--slip", "-10:10:5", "--json")
+    code, out, _ = run(capsys, "curves", "--loads", "200,800", "--slip=-10:10:5", "--json")
     assert code == 0
     document = json.loads(out)
     assert document["loads_kg"] == [200.0, 800.0] and len(document["Fy"][0]) == 5
