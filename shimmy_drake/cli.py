@@ -72,6 +72,10 @@ def _parser() -> argparse.ArgumentParser:
     simulate.add_argument("--accuracy", type=float, default=1e-6,
                           help="integrator target accuracy (default: 1e-6)")
     simulate.add_argument("--samples", type=int, default=1001, help="output points")
+    simulate.add_argument("--html", type=Path, metavar="FILE",
+                          help="also write an animated 3D view (self-contained HTML, Meshcat)")
+    simulate.add_argument("--magnify", type=float, default=20.0,
+                          help="magnification of the motion in the 3D view (default: 20)")
     simulate.add_argument("--json", action="store_true", help="print one JSON document")
     simulate.add_argument("--out", default="shimmy-out", type=Path,
                           help="output folder (default: ./shimmy-out)")
@@ -374,11 +378,22 @@ def _simulate(args: argparse.Namespace) -> int:
         except (TypeError, ValueError) as error:
             raise ShimmyError(f"--pulse '{args.pulse}': expected MOMENT:START:STOP, "
                               "e.g. 200:0:0.01") from error
-    transient = simulate(build_front_axle(system, args.tyre), duration=duration,
-                         initial=initial, pulse=pulse, integrator=args.integrator,
-                         accuracy=args.accuracy, samples=max(args.samples, 2))
-    return _emit(args, lambda: document(transient),
-                 lambda: write(transient, system, args.tyre, args.out))
+    model = build_front_axle(system, args.tyre)
+    transient = simulate(model, duration=duration, initial=initial, pulse=pulse,
+                         integrator=args.integrator, accuracy=args.accuracy,
+                         samples=max(args.samples, 2))
+
+    def files() -> list[Path]:
+        paths = write(transient, system, args.tyre, args.out)
+        if args.html is not None:
+            from shimmy_drake.visualization import write_animation
+
+            paths.append(write_animation(model, transient, args.html,
+                                         magnification=_positive(args.magnify, "--magnify",
+                                                                 "-")))
+        return paths
+
+    return _emit(args, lambda: document(transient), files)
 
 
 def _curves(args: argparse.Namespace) -> int:

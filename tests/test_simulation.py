@@ -77,3 +77,33 @@ def test_simulate_cli(capsys, tmp_path):
     assert code == 0 and (tmp_path / "simulate.csv").exists() and "simulate.png" in out
     code, _, err = run(capsys, "simulate", "--tyre", "straight_tangent", "--pulse", "1:2")
     assert code == 2 and "MOMENT:START:STOP" in err
+
+
+def test_animation_is_one_self_contained_page(capsys, tmp_path):
+    """simulate --html: a Meshcat recording in one HTML file whose scripts are inline (no
+    script or stylesheet is fetched); when Chromium is installed, it renders offline."""
+    import re
+    import shutil
+    import subprocess
+
+    page = tmp_path / "shimmy.html"
+    code, out, _ = run(capsys, "simulate", "--system", "truck", "--tyre", "rigid_ring",
+                       "--duration", "0.2", "--initial", "psi_a=0.01", "--samples", "41",
+                       "--out", str(tmp_path), "--html", str(page))
+    assert code == 0 and str(page) in out
+    html = page.read_text()
+    assert "animation" in html.lower() and len(html) > 100_000
+    assert not re.findall(r"<script[^>]+src=[\"']https?:", html)
+    assert not re.findall(r"<link[^>]+href=[\"']https?:", html)
+    browser = shutil.which("chromium") or shutil.which("chromium-browser")
+    if browser is None:
+        return
+    shot = tmp_path / "shot.png"
+    subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu",
+                    "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+                    "--disable-background-networking", "--disable-component-update",
+                    "--disable-sync", "--no-first-run", f"--user-data-dir={tmp_path / 'c'}",
+                    "--window-size=800,600", "--virtual-time-budget=6000",
+                    f"--screenshot={shot}", page.as_uri()], capture_output=True, timeout=120,
+                   check=False)
+    assert shot.exists() and shot.stat().st_size > 10_000

@@ -26,6 +26,7 @@ from pydrake.multibody.tree import (
 from pydrake.systems.framework import Context, DiagramBuilder
 
 from shimmy_drake.castered_parameters import CasteredWheelSystem, Machine
+from shimmy_drake.plants.illustration import connect_scene_graph, register_illustration
 
 # Names of the plant's continuous state: the steering angle about the pivot and its rate.
 STATE_NAMES = ("psi_a", "dpsi_a")
@@ -66,16 +67,25 @@ class CasteredWheel:
         self.pivot.SetDampingVector(context, [machine.pivot_damping])
 
 
-def add_castered_wheel(builder: DiagramBuilder, system: CasteredWheelSystem) -> CasteredWheel:
-    """Add the finalized test machine plant to ``builder``."""
+def add_castered_wheel(builder: DiagramBuilder, system: CasteredWheelSystem,
+                       scene_graph=None, wheel_radius: float = 0.23) -> CasteredWheel:
+    """Add the finalized test machine plant to ``builder`` (with illustration geometry when
+    a ``scene_graph`` is given)."""
     machine = system.machine
     plant = builder.AddSystem(MultibodyPlant(time_step=0.0))
     plant.set_name("castered_wheel")
+    if scene_graph is not None:
+        plant.RegisterAsSourceForSceneGraph(scene_graph)
     plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, 0.0])
     wheel = plant.AddRigidBody("wheel", machine_spatial_inertia(machine))
     pivot_frame = plant.AddFrame(FixedOffsetFrame(
         "pivot_on_wheel", wheel.body_frame(), RigidTransform([machine.trail, 0.0, 0.0])))
     pivot = plant.AddJoint(RevoluteJoint("psi_a", plant.world_frame(), pivot_frame,
                                          [0.0, 0.0, 1.0], damping=machine.pivot_damping))
+    if scene_graph is not None:
+        register_illustration(plant, wheel, wheel_radius, None,
+                              RigidTransform([machine.trail, 0.0, 0.0]))
     plant.Finalize()
+    if scene_graph is not None:
+        connect_scene_graph(builder, plant, scene_graph)
     return CasteredWheel(plant, wheel, pivot, pivot_frame)

@@ -43,6 +43,7 @@ from pydrake.systems.framework import Context, DiagramBuilder
 
 from shimmy_drake.derived import SteeredBody, steered_body
 from shimmy_drake.parameters import Axle
+from shimmy_drake.plants.illustration import connect_scene_graph, register_illustration
 
 # Names of the plant's continuous state, in Drake's order [q; v].
 STATE_NAMES = ("y_a", "psi_a", "dy_a", "dpsi_a")
@@ -124,10 +125,17 @@ class FrontAxle:
         self.steering_joint.SetDampingVector(context, [axle.yaw_damping])
 
 
-def add_front_axle(builder: DiagramBuilder, axle: Axle, body: SteeredBody) -> FrontAxle:
-    """Add the finalized front axle plant to ``builder``, with defaults from the parameters."""
+def add_front_axle(builder: DiagramBuilder, axle: Axle, body: SteeredBody,
+                   scene_graph=None, wheel_radius: float = 0.3) -> FrontAxle:
+    """Add the finalized front axle plant to ``builder``, with defaults from the parameters.
+
+    With a ``scene_graph``, the plant also registers illustration geometry (wheel, axle,
+    steering axis) for a 3D view.
+    """
     plant = builder.AddSystem(MultibodyPlant(time_step=0.0))
     plant.set_name("front_axle")
+    if scene_graph is not None:
+        plant.RegisterAsSourceForSceneGraph(scene_graph)
     plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, 0.0])
     axle_inertia = SpatialInertia(
         axle.mass, np.zeros(3),
@@ -154,5 +162,9 @@ def add_front_axle(builder: DiagramBuilder, axle: Axle, body: SteeredBody) -> Fr
         force_stiffness_constants=[0.0, axle.lateral_stiffness, 0.0],
         force_damping_constants=[0.0, 0.0, 0.0],
     ))
+    if scene_graph is not None:
+        register_illustration(plant, wheel, wheel_radius, axle_body, pose)
     plant.Finalize()
+    if scene_graph is not None:
+        connect_scene_graph(builder, plant, scene_graph)
     return FrontAxle(plant, axle_body, wheel, lateral, steering, spring, bushing, on_axle, on_wheel)
