@@ -147,5 +147,6 @@ def test_tyre_models_convert_to_autodiff_and_symbolic(tyre_name):
     symbolic.get_input_port(0).FixValue(context, [Expression(0.0)] * 6)
     derivatives = symbolic.EvalTimeDerivatives(context).CopyToVector()
     assert all(d.Evaluate() == 0.0 for d in derivatives)  # zero state, zero input: at rest
-    assert ad.CreateDefaultContext().get_numeric_parameter(0).size() == len(tyre.PARAMETERS)
-    assert AutoDiffXd is not None
+    ad_context = ad.CreateDefaultContext()
+    assert ad_context.get_numeric_parameter(0).size() == len(tyre.PARAMETERS)
+    assert isinstance(ad_context.get_numeric_parameter(0)[0], AutoDiffXd)
