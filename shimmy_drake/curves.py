@@ -3,7 +3,9 @@ force and aligning moment against slip angle at several vertical loads, for a sl
 
 At a steady slip angle the straight tangent tyre's deformation angle equals the slip angle
 (eq. 2.14 with all rates zero), so the curves are the slip law itself. As in Blundell's
-Fiala model, one cornering stiffness serves every load.
+Fiala model, one cornering stiffness serves every load; the Magic Formula curves use the
+.tir file's own load-dependent K_y and trail (the shipped ``passenger_car_mf52`` unless the
+system names another).
 """
 
 import dataclasses
@@ -40,17 +42,24 @@ class TyreCurves:
 def steady_curves(system: System, law: str, loads_kg=BLUNDELL_LOADS_KG,
                   slip_deg=BLUNDELL_SLIP_DEG) -> TyreCurves:
     """The curves of slip law ``law`` with the tyre's C_Falpha, t_p and mu."""
-    if law != "fiala":
-        raise ShimmyError(f"--law {law}: only fiala is available (magic_formula is not yet)")
+    if law not in ("fiala", "magic_formula"):
+        raise ShimmyError(f"--law {law}: choose fiala or magic_formula")
     tyre = system.tyre
     loads, slip = np.asarray(loads_kg, float), np.radians(np.asarray(slip_deg, float))
     force = np.empty((loads.size, slip.size))
     moment = np.empty_like(force)
+    coefficients = {}
+    if law == "magic_formula":
+        from shimmy_drake.tyres.tir import read_tir, tir_path
+
+        coefficients = read_tir(tir_path(tyre.tir_file or "passenger_car_mf52"))
     for i, load in enumerate(loads):
-        rule = SlipLaw(law, tyre.friction_coefficient, load * GRAVITY)
-        force[i] = [rule.force(a, tyre.cornering_stiffness) for a in slip]
-        moment[i] = [rule.moment(a, tyre.cornering_stiffness, tyre.pneumatic_trail)
-                     for a in slip]
+        rule = SlipLaw(law, tyre.friction_coefficient, load * GRAVITY, coefficients)
+        stiffness, trail = tyre.cornering_stiffness, tyre.pneumatic_trail
+        if law == "magic_formula":  # the file's own, load-dependent K_y and trail
+            stiffness, trail = rule.own_stiffness_and_trail()
+        force[i] = [rule.force(a, stiffness) for a in slip]
+        moment[i] = [rule.moment(a, stiffness, trail) for a in slip]
     return TyreCurves(law, loads, np.degrees(slip), force, moment)
 
 

@@ -154,6 +154,9 @@ class Tyre:
     # Friction coefficient mu [-] and vertical load F_z [N] of the Fiala law.
     friction_coefficient: float = param("mu", "-", Rule.POSITIVE, 1.0)
     vertical_load: float | None = optional("F_z", "N", Rule.POSITIVE)
+    # Magic Formula property file (.tir path, or the name of one shipped with the package,
+    # e.g. passenger_car_mf52) for slip_law = magic_formula.
+    tir_file: str | None = optional("", "", Rule.TEXT)
     belt: Belt = section(Belt)
     contact_patch: ContactPatch = section(ContactPatch)
 

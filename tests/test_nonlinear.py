@@ -94,3 +94,55 @@ def test_free_play_removes_the_spring_inside_the_band():
     stiff = simulate(build_front_axle(with_values(system, {"axle.free_play": 0.0})),
                      duration=0.05, initial={"psi_a": 0.005}, samples=11)
     assert abs(stiff.states["psi_a"][-1] - 0.005) > 1e-3
+
+
+MF = {"tyre.slip_law": "magic_formula", "tyre.tir_file": "passenger_car_mf52",
+      "tyre.vertical_load": 4000.0}
+
+
+def shipped_law(load: float) -> SlipLaw:
+    from shimmy_drake.tyres.tir import read_tir, tir_path
+
+    return SlipLaw("magic_formula", 1.0, load, read_tir(tir_path("passenger_car_mf52")))
+
+
+def test_magic_formula_peak_is_D_and_slope_is_BCD():
+    """With the shipped file at F_z0 = 4000 N: D = mu_y F_z = 1.0 * 4000 N is the peak,
+    reached where C atan(...) = pi/2; the slope at zero is B C D = the stiffness given."""
+    law = shipped_law(4000.0)
+    K, trail = law.own_stiffness_and_trail()
+    assert pytest.approx(67000.0, rel=1e-6) == K and trail == pytest.approx(0.03, rel=1e-9)
+    h = 1e-8
+    assert (law.force(h, K) - law.force(-h, K)) / (2 * h) == pytest.approx(K, rel=1e-6)
+    assert (law.moment(h, K, trail) - law.moment(-h, K, trail)) / (2 * h) == pytest.approx(
+        -trail * K, rel=1e-6)
+    slips = np.linspace(0.0, 0.6, 6001)
+    forces = np.array([law.force(a, K) for a in slips])
+    assert np.max(forces) == pytest.approx(4000.0, rel=1e-6)
+    heavier = shipped_law(8000.0)  # PDY2 = -0.1: mu_y = 0.9 at twice the load
+    peak = max(heavier.force(a, heavier.own_stiffness_and_trail()[0]) for a in slips)
+    assert peak == pytest.approx(0.9 * 8000.0, rel=1e-5)
+
+
+@pytest.mark.parametrize("tyre", ["straight_tangent", "von_schlippe", "rigid_ring"])
+def test_magic_formula_linearizes_to_the_linear_model(tyre):
+    linear = build_front_axle(load_system("passenger_car"), tyre)
+    mf = build_front_axle(with_values(load_system("passenger_car"), MF), tyre)
+    np.testing.assert_allclose(state_matrix(mf), state_matrix(linear), rtol=1e-9, atol=1e-9)
+
+
+def test_tir_reader_names_the_file_and_the_missing_key(tmp_path):
+    from shimmy_drake.tyres.tir import DATA_DIR, read_tir
+
+    text = (DATA_DIR / "passenger_car_mf52.tir").read_text()
+    broken = tmp_path / "broken.tir"
+    broken.write_text(text.replace("PKY1", "PKYX"))
+    with pytest.raises(ShimmyError, match=r"broken.tir: missing PKY1 in \[LATERAL_COEFFICIENTS\]"):
+        read_tir(broken)
+    broken.write_text(text.replace("= 1.3 ", "= one "))
+    with pytest.raises(ShimmyError, match="PCY1 = 'one' is not a number"):
+        read_tir(broken)
+    with pytest.raises(ShimmyError, match="needs tyre.tir_file"):
+        build_front_axle(with_values(load_system("passenger_car"),
+                                     {"tyre.slip_law": "magic_formula",
+                                      "tyre.vertical_load": 4000.0}))

@@ -1,6 +1,13 @@
 """Slip laws: the steady lateral force and aligning moment as functions of a slip angle,
 replacing the linear F = C alpha and M = -t_p C alpha inside the tyre models.
 
+Magic Formula (MF 5.2 pure lateral slip, no camber or shifts; coefficients from a ``.tir``
+file): F_y = D sin(C atan(B a - E (B a - atan(B a)))), D = mu_y F_z, and
+M_z = -t(a) F_y with t = D_t cos(C_t atan(B_t a - E_t (...))) cos a. Inside a tyre model B
+is set so that B C D equals the model's cornering stiffness and t(a) is scaled to the
+model's t_p at zero slip, so that the linear analysis is unchanged; the file's own K_y and
+D_t serve the steady-state curves.
+
 Fiala (Blundell and Harty, sec. 5.5; the MSC.ADAMS Fiala model) with H = 1 - C|tan a| /
 (3 mu F_z), below the full-sliding angle a_s = atan(3 mu F_z / C)::
 
@@ -34,22 +41,53 @@ class SlipLaw:
     kind: str = "linear"
     friction_coefficient: float = 1.0  # mu [-]
     vertical_load: float = 0.0  # F_z [N]
+    # Magic Formula coefficients of a .tir file (see tyres/tir.py), for magic_formula.
+    coefficients: dict = dataclasses.field(default_factory=dict, compare=False)
 
     @classmethod
     def from_tyre(cls, tyre) -> "SlipLaw":
         """The slip law of a system file's tyre section."""
-        kind = getattr(tyre, "slip_law", "linear")
-        if kind == "fiala" and tyre.vertical_load is None:
-            from shimmy_drake.errors import ShimmyError
+        from shimmy_drake.errors import ShimmyError
+        from shimmy_drake.tyres.tir import read_tir, tir_path
 
-            raise ShimmyError("tyre.slip_law = fiala needs tyre.vertical_load (F_z, N)")
+        kind = getattr(tyre, "slip_law", "linear")
+        if kind != "linear" and tyre.vertical_load is None:
+            raise ShimmyError(f"tyre.slip_law = {kind} needs tyre.vertical_load (F_z, N)")
+        coefficients = {}
+        if kind == "magic_formula":
+            if not tyre.tir_file:
+                raise ShimmyError("tyre.slip_law = magic_formula needs tyre.tir_file")
+            coefficients = read_tir(tir_path(tyre.tir_file))
         return cls(kind, getattr(tyre, "friction_coefficient", 1.0),
-                   getattr(tyre, "vertical_load", None) or 0.0)
+                   getattr(tyre, "vertical_load", None) or 0.0, coefficients)
+
+    def _load(self) -> dict:
+        """Magic Formula factors at the vertical load (MF 5.2, pure slip, no camber)."""
+        c, load = self.coefficients, self.vertical_load
+        dfz = (load - c["FNOMIN"]) / c["FNOMIN"]
+        return {
+            "C": c["PCY1"], "D": (c["PDY1"] + c["PDY2"] * dfz) * load,
+            "E": min(c["PEY1"] + c["PEY2"] * dfz, 1.0),
+            "K": c["PKY1"] * c["FNOMIN"] * np.sin(2.0 * np.arctan(load / (c["PKY2"]
+                                                                          * c["FNOMIN"]))),
+            "D_t": load * c["UNLOADED_RADIUS"] / c["FNOMIN"] * (c["QDZ1"] + c["QDZ2"] * dfz),
+            "B_t": c["QBZ1"] + c["QBZ2"] * dfz, "C_t": c["QCZ1"],
+            "E_t": c["QEZ1"] + c["QEZ2"] * dfz,
+        }
+
+    def own_stiffness_and_trail(self) -> tuple[float, float]:
+        """The .tir file's own K_y [N/rad] and pneumatic trail D_t [m] at the load."""
+        factors = self._load()
+        return float(factors["K"]), float(factors["D_t"])
 
     def force(self, slip: Any, stiffness: Any) -> Any:
         """Lateral force [N] at slip angle ``slip`` [rad] for cornering stiffness [N/rad]."""
         if self.kind == "linear":
             return stiffness * slip
+        if self.kind == "magic_formula":
+            f = self._load()
+            x = stiffness / (f["C"] * f["D"]) * slip  # B alpha, with B C D = the stiffness
+            return f["D"] * np.sin(f["C"] * np.arctan(x - f["E"] * (x - np.arctan(x))))
         t, limit = np.tan(slip), self.friction_coefficient * self.vertical_load
         adhesion = (stiffness * t - stiffness**2 * abs(t) * t / (3.0 * limit)
                     + stiffness**3 * t**3 / (27.0 * limit**2))
@@ -63,6 +101,11 @@ class SlipLaw:
         """Aligning moment [N m] at slip angle ``slip`` [rad]; slope -trail * stiffness."""
         if self.kind == "linear":
             return -trail * stiffness * slip
+        if self.kind == "magic_formula":
+            f = self._load()
+            x = f["B_t"] * slip
+            shape = np.cos(f["C_t"] * np.arctan(x - f["E_t"] * (x - np.arctan(x))))
+            return -trail * shape * np.cos(slip) * self.force(slip, stiffness)
         t, limit = np.tan(slip), self.friction_coefficient * self.vertical_load
         adhesion = -trail * stiffness * t * (1.0 - stiffness * abs(t) / (3.0 * limit)) ** 3
         return _sliding(slip, stiffness, limit, 0.0 * t, adhesion)
