@@ -9,7 +9,7 @@ from shimmy_drake.adapters import RimForceApplier, RimMotionSensor, SteeringMome
 from shimmy_drake.castered_parameters import CasteredWheelSystem
 from shimmy_drake.derived import steered_body
 from shimmy_drake.plants.castered_wheel import add_castered_wheel
-from shimmy_drake.plants.front_axle import add_front_axle
+from shimmy_drake.plants.front_axle import add_front_axle, kingpin_width
 from shimmy_drake.tyres import tyre_class
 
 
@@ -49,6 +49,8 @@ class FrontAxleModel:
         self.tyre.set_parameters(self.tyre.GetMyMutableContextFromRoot(context), system)
         axle = getattr(system, "axle", None)
         if axle is not None:
+            if axle.kingpin_friction > 0.0:
+                kingpin_width(axle)  # the error for a zero width, before any evaluation
             self.moments.set_values(
                 self.moments.GetMyMutableContextFromRoot(context),
                 kingpin_friction=axle.kingpin_friction,
@@ -69,6 +71,8 @@ def build_front_axle(system, tyre: str = "straight_tangent") -> FrontAxleModel:
     if isinstance(system, CasteredWheelSystem):
         plant = add_castered_wheel(builder, system)
     else:
+        if system.axle.kingpin_friction > 0.0:
+            kingpin_width(system.axle)  # a clear error now rather than at the first step
         plant = add_front_axle(builder, system.axle,
                                steered_body(system, include_belt=tyre_type.rigid_wheel))
     tyre_system = builder.AddNamedSystem(tyre, tyre_type.from_system(system))

@@ -63,7 +63,7 @@ class Axle:
     # Coulomb friction moment about the steering axis M_f [N m], smoothed as
     # -M_f tanh(dpsi_a / w) with the width w [rad/s].
     kingpin_friction: float = param("M_f", "N m", Rule.NON_NEGATIVE, 0.0)
-    kingpin_friction_width: float = param("w", "rad/s", Rule.POSITIVE, 0.01)
+    kingpin_friction_width: float = param("w", "rad/s", Rule.NON_NEGATIVE, 0.01)
     # Rotational free play delta [rad] of the steering: the yaw spring acts only beyond
     # +-delta/2.
     free_play: float = param("delta", "rad", Rule.NON_NEGATIVE, 0.0)

@@ -76,12 +76,15 @@ def test_zero_friction_equals_the_frictionless_model():
     plain = simulate(build_front_axle(base), duration=0.3, initial={"psi_a": 0.01},
                      samples=31)
     zero = simulate(build_front_axle(with_values(base, {"axle.kingpin_friction": 0.0,
-                                                        "axle.kingpin_friction_width": 1e-6})),
+                                                        "axle.kingpin_friction_width": 0.0})),
                     duration=0.3, initial={"psi_a": 0.01}, samples=31)
     np.testing.assert_array_equal(plain.states["psi_a"], zero.states["psi_a"])
     rubbing = simulate(build_front_axle(with_values(base, {"axle.kingpin_friction": 50.0})),
                        duration=0.3, initial={"psi_a": 0.01}, samples=31)
     assert not np.allclose(rubbing.states["psi_a"], plain.states["psi_a"])
+    with pytest.raises(ShimmyError, match="kingpin_friction_width > 0"):
+        build_front_axle(with_values(base, {"axle.kingpin_friction": 50.0,
+                                            "axle.kingpin_friction_width": 0.0}))
 
 
 def test_free_play_removes_the_spring_inside_the_band():

@@ -42,6 +42,7 @@ from pydrake.multibody.tree import (
 from pydrake.systems.framework import Context, DiagramBuilder
 
 from shimmy_drake.derived import SteeredBody, steered_body
+from shimmy_drake.errors import ShimmyError
 from shimmy_drake.parameters import Axle
 from shimmy_drake.plants.illustration import connect_scene_graph, register_illustration
 
@@ -51,6 +52,15 @@ STATE_NAMES = ("y_a", "psi_a", "dy_a", "dpsi_a")
 # Rotational inertia [kg m^2] given to the axle body, which only translates: it does not
 # enter the dynamics but Drake needs a valid inertia.
 _AXLE_ROTATIONAL_INERTIA = 1.0
+
+
+def kingpin_width(axle: Axle) -> float:
+    """The smoothing width w [rad/s] of a non-zero kingpin friction, which must be positive."""
+    if axle.kingpin_friction_width <= 0.0:
+        raise ShimmyError(f"axle.kingpin_friction = {axle.kingpin_friction:g} N m needs "
+                          "axle.kingpin_friction_width > 0 (rad/s): unsmoothed Coulomb "
+                          "friction has no linearization or smooth simulation")
+    return axle.kingpin_friction_width
 
 
 def steered_spatial_inertia(body: SteeredBody) -> SpatialInertia:
@@ -108,7 +118,8 @@ class FrontAxle:
         friction M_f tanh(dpsi/w) adds the damping M_f / w."""
         axle = system.axle
         yaw_stiffness = 0.0 if axle.free_play > 0.0 else axle.yaw_stiffness
-        friction = axle.kingpin_friction / axle.kingpin_friction_width
+        friction = 0.0 if axle.kingpin_friction == 0.0 else (
+            axle.kingpin_friction / kingpin_width(axle))
         return (np.diag([axle.lateral_stiffness, yaw_stiffness]),
                 np.diag([axle.lateral_damping, axle.yaw_damping + friction]))
 
