@@ -53,8 +53,9 @@ class Transient:
 
 def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float],
              pulse: SteeringPulse | None = None, integrator: str = "runge_kutta3",
-             accuracy: float = 1e-6, samples: int = 1001) -> Transient:
-    """Simulate ``model`` for ``duration`` [s] from ``initial`` (state name -> value)."""
+             accuracy: float = 1e-6, samples: int = 1001, system=None) -> Transient:
+    """Simulate ``model`` for ``duration`` [s] from ``initial`` (state name -> value), with
+    the parameters of ``system`` (default: the model's) set in the Context."""
     unknown = sorted(set(initial) - set(model.state_names))
     if unknown:
         raise ShimmyError(f"--initial {', '.join(unknown)}: not a state; the states are "
@@ -63,7 +64,7 @@ def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
     diagram_context = context
-    model.set_parameters(context, model.system)
+    model.set_parameters(context, model.system if system is None else system)
     if pulse is not None:
         model.moments.set_values(model.moments.GetMyMutableContextFromRoot(context),
                                  moment=pulse.moment, start=pulse.start, stop=pulse.stop)
@@ -92,11 +93,21 @@ def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float
                 "shorten --duration or reduce --initial")
     states = dict(zip(model.state_names, history, strict=True))
     candidates = [Oscillation(m.eigenvalue.real, m.frequency_hz)
-                  for m in modes_at(model).suspension_modes()]
+                  for m in _modes(model, system).suspension_modes()]
     fitted = fit_oscillation(times, states["psi_a"], candidates)
     linear = None if fitted is None else min(
         candidates, key=lambda c: abs(c.frequency_hz - fitted.frequency_hz))
     return Transient(times, states, forces, fitted, linear)
+
+
+def _modes(model: FrontAxleModel, system):
+    """Modes of Drake's linearization with the parameters of ``system`` (or the model's)."""
+    from shimmy_drake.analysis.linearize import state_matrix
+    from shimmy_drake.analysis.modes import modal_analysis
+
+    if system is None:
+        return modes_at(model)
+    return modal_analysis(state_matrix(model, model.create_context(system)), model.state_names)
 
 
 def fit_oscillation(time: np.ndarray, signal: np.ndarray,

@@ -149,3 +149,22 @@ def test_tir_reader_names_the_file_and_the_missing_key(tmp_path):
         build_front_axle(with_values(load_system("passenger_car"),
                                      {"tyre.slip_law": "magic_formula",
                                       "tyre.vertical_load": 4000.0}))
+
+
+# Passenger car, straight tangent, Fiala, light axle damping: linear critical speed 15.3 m/s.
+SUPERCRITICAL = {**FIALA, "axle.lateral_damping": 460.0, "axle.yaw_damping": 3.0}
+
+
+def test_limit_cycle_is_independent_of_the_start_and_vanishes_towards_the_critical_speed():
+    from shimmy_drake.analysis.limit_cycles import limit_cycle
+    from shimmy_drake.analysis.sweep import critical_speeds
+
+    model = build_front_axle(with_values(load_system("passenger_car"), SUPERCRITICAL))
+    (critical,) = critical_speeds(model, np.linspace(5.0, 40.0, 36))
+    assert critical.speed == pytest.approx(15.29, abs=0.05) and not critical.stable_above
+    fast = limit_cycle(model, 30.0, small=0.05, large=0.3, duration=4.0)
+    assert fast.spread < 0.05  # from 0.05 and from 0.3 rad: the same oscillation
+    slower = limit_cycle(model, 22.0, small=0.05, large=0.3, duration=4.0)
+    assert slower.psi_from_above < fast.psi_from_below  # smaller nearer the critical speed
+    below = limit_cycle(model, 12.0, small=0.05, large=0.3, duration=3.0)
+    assert below.psi_from_below < 0.05 and below.psi_from_above < 0.3 / 2  # both decay

@@ -1,0 +1,62 @@
+"""Limit cycles from simulation: the amplitude of the steady shimmy oscillation against speed
+(a bifurcation diagram), for a saturating slip law beyond the linear critical speed
+(thesis sec. 4.1: Pacejka's nonlinear effects, Hopf bifurcation).
+
+At each speed the axle is simulated twice, from a small and from a large steering angle.
+The peak |psi_a| over the last window of each run brackets the stable limit cycle's
+amplitude from below and from above when the cycle attracts both; where both runs decay the
+axle is stable and the amplitude is zero.
+"""
+
+import dataclasses
+from collections.abc import Sequence
+
+import numpy as np
+
+from shimmy_drake.diagrams import FrontAxleModel
+from shimmy_drake.parameters import with_values
+from shimmy_drake.simulation import simulate
+
+
+@dataclasses.dataclass(frozen=True)
+class LimitCycle:
+    """Steady oscillation at one speed: peaks of |psi_a| [rad] and |y_a| [m] over the last
+    window of the runs from a small and from a large start."""
+
+    speed: float
+    psi_from_below: float
+    psi_from_above: float
+    y_from_below: float
+    y_from_above: float
+
+    @property
+    def amplitude(self) -> float:
+        """The limit cycle's steering amplitude [rad]: the middle of the bracket."""
+        return 0.5 * (self.psi_from_below + self.psi_from_above)
+
+    @property
+    def spread(self) -> float:
+        """Width of the bracket relative to the amplitude (0: both runs agree)."""
+        return abs(self.psi_from_above - self.psi_from_below) / max(self.amplitude, 1e-12)
+
+
+def limit_cycle(model: FrontAxleModel, speed: float, *, small: float = 0.01,
+                large: float = 0.3, duration: float = 4.0, window: float = 0.5,
+                accuracy: float = 1e-5) -> LimitCycle:
+    """The limit cycle of ``model`` at ``speed`` [m/s], bracketed by two runs."""
+    system = with_values(model.system, {"speed": speed})
+    peaks = []
+    for start in (small, large):
+        transient = simulate(model, duration=duration, initial={"psi_a": start},
+                             accuracy=accuracy, samples=int(200 * duration) + 1,
+                             system=system)
+        late = transient.time >= duration - window
+        peaks.append((float(np.max(np.abs(transient.states["psi_a"][late]))),
+                      float(np.max(np.abs(transient.states.get("y_a", np.zeros(1))[late])))))
+    (psi_low, y_low), (psi_high, y_high) = peaks
+    return LimitCycle(speed, psi_low, psi_high, y_low, y_high)
+
+
+def bifurcation(model: FrontAxleModel, speeds: Sequence[float], **options) -> list[LimitCycle]:
+    """:func:`limit_cycle` at each speed [m/s]."""
+    return [limit_cycle(model, speed, **options) for speed in speeds]
