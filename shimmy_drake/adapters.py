@@ -138,22 +138,23 @@ def SteeringMoments_(T):
                 vector[self.PARAMETERS.index(name)] = value
 
         def _calc(self, context, output):
-            p = dict(zip(self.PARAMETERS, context.get_numeric_parameter(0).CopyToVector(),
-                         strict=True))
+            moment, start, stop, friction, width, play, stiffness = (
+                context.get_numeric_parameter(0).CopyToVector())
+            pulsing = start <= context.get_time() < stop
+            if not (pulsing or friction != 0.0 or play != 0.0):
+                output.SetZero()  # the common case: nothing acts, the state is not read
+                return
             x = self.get_input_port(0).Eval(context)
             angle, rate = x[self._index], x[self._n + self._index]
-            moment = 0.0 * angle
-            if p["start"] <= context.get_time() < p["stop"]:
-                moment = moment + p["moment"]
-            if p["kingpin_friction"] != 0.0:
-                moment = moment - p["kingpin_friction"] * np.tanh(
-                    rate / p["kingpin_friction_width"])
-            if p["free_play"] != 0.0:
-                half = 0.5 * p["free_play"]
+            total = 0.0 * angle + (moment if pulsing else 0.0)
+            if friction != 0.0:
+                total = total - friction * np.tanh(rate / width)
+            if play != 0.0:
+                half = 0.5 * play
                 inside = angle if -half <= angle <= half else (half if angle > 0 else -half)
-                moment = moment + p["yaw_stiffness"] * inside
+                total = total + stiffness * inside
             force = [0.0 * angle] * self._n
-            force[self._index] = moment
+            force[self._index] = total
             output.SetFromVector(force)
 
     return Impl
