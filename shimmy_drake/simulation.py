@@ -93,21 +93,11 @@ def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float
                 "shorten --duration or reduce --initial")
     states = dict(zip(model.state_names, history, strict=True))
     candidates = [Oscillation(m.eigenvalue.real, m.frequency_hz)
-                  for m in _modes(model, system).suspension_modes()]
+                  for m in modes_at(model, system=system).suspension_modes()]
     fitted = fit_oscillation(times, states["psi_a"], candidates)
     linear = None if fitted is None else min(
         candidates, key=lambda c: abs(c.frequency_hz - fitted.frequency_hz))
     return Transient(times, states, forces, fitted, linear)
-
-
-def _modes(model: FrontAxleModel, system):
-    """Modes of Drake's linearization with the parameters of ``system`` (or the model's)."""
-    from shimmy_drake.analysis.linearize import state_matrix
-    from shimmy_drake.analysis.modes import modal_analysis
-
-    if system is None:
-        return modes_at(model)
-    return modal_analysis(state_matrix(model, model.create_context(system)), model.state_names)
 
 
 def fit_oscillation(time: np.ndarray, signal: np.ndarray,

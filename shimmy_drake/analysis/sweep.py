@@ -14,10 +14,11 @@ from shimmy_drake.analysis.tracking import ModeTracks, modal_assurance, track_su
 from shimmy_drake.diagrams import FrontAxleModel
 
 
-def modes_at(model: FrontAxleModel, speed: float | None = None) -> ModalAnalysis:
-    """Modes of the model as built (Drake ``Linearize``), at ``speed`` [m/s] (default: the
-    system's)."""
-    context = model.create_context()
+def modes_at(model: FrontAxleModel, speed: float | None = None,
+             system=None) -> ModalAnalysis:
+    """Modes of the model (Drake ``Linearize``) with the parameters of ``system`` (default:
+    as built), at ``speed`` [m/s] (default: the system's)."""
+    context = model.create_context(system)
     if speed is not None:
         model.set_speed(context, speed)
     return modal_analysis(state_matrix(model, context), model.state_names)
