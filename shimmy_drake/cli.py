@@ -59,6 +59,7 @@ def _parser() -> argparse.ArgumentParser:
                          help="output folder (default: ./shimmy-out)")
     _rig_parsers(commands)
     _sweep_parsers(commands)
+    _measurement_parsers(commands)
     simulate = commands.add_parser("simulate", help="transient response with Drake's Simulator")
     _system_options(simulate)
     simulate.add_argument("--tyre", required=True, choices=all_tyre_names(), help="tyre model")
@@ -120,6 +121,38 @@ def _sweep_parsers(commands) -> None:
     sweep.add_argument("--json", action="store_true", help="print one JSON document")
     sweep.add_argument("--out", default="shimmy-out", type=Path,
                        help="output folder (default: ./shimmy-out)")
+
+
+def _measurement_parsers(commands) -> None:
+    from shimmy_drake.fit_job import PRESETS
+
+    compare = commands.add_parser("compare", help="tyre models against a measured rig "
+                                                  "response: thesis tables 3.2 and 3.4")
+    fit = commands.add_parser("fit", help="fit tyre parameters to measured frequency "
+                                          "responses (thesis appendix C)")
+    for parser in (compare, fit):
+        _system_options(parser, speed=False)
+        parser.set_defaults(system="passenger_car_tyre")
+        parser.add_argument("--measured", required=True, action="append", type=Path,
+                            metavar="FILE", help="measurement CSV (see "
+                            "shimmy_drake.measurements; may repeat for fit)")
+        parser.add_argument("--json", action="store_true", help="print one JSON document")
+        parser.add_argument("--out", default="shimmy-out", type=Path,
+                            help="output folder (default: ./shimmy-out)")
+    compare.add_argument("--tyre", action="append", choices=all_tyre_names(),
+                         help="tyre model (may repeat; default: all three)")
+    fit.add_argument("--tyre", required=True, choices=all_tyre_names(), help="tyre model")
+    fit.add_argument("--preset", choices=sorted(PRESETS),
+                     help="table_c1: the free parameters, ranges and eq. C.2 constraints of "
+                          "thesis appendix C")
+    fit.add_argument("--free", action="append", default=[], metavar="KEY[,KEY][=LO:HI]",
+                     help="a fitted parameter (tied keys share a factor), bounds as fractions "
+                          "of the start (default 0.75:1.25); may repeat")
+    fit.add_argument("--keep-sum", action="append", default=[], metavar="KEY+KEY[=TOTAL]",
+                     help="equality constraint, e.g. rim.mass+tyre.belt.mass (eq. C.2); "
+                          "TOTAL defaults to the starting sum; may repeat")
+    fit.add_argument("--floor", type=float, default=10.0,
+                     help="absolute term of the objective eq. C.1 (default: 10, the thesis's)")
 
 
 def _rig_parsers(commands) -> None:
@@ -421,6 +454,38 @@ def _curves(args: argparse.Namespace) -> int:
     return _emit(args, curves.document, write)
 
 
+def _compare(args: argparse.Namespace) -> int:
+    from shimmy_drake.comparison import compare, write_comparison
+    from shimmy_drake.measurements import read_measurement
+
+    system = load_system(args.system, args.overrides)
+    if len(args.measured) != 1:
+        raise ShimmyError("--measured: compare takes one measurement file")
+    tyres = args.tyre or tyre_names(system)
+    result = compare(system, tyres, read_measurement(args.measured[0]))
+    if not args.json:
+        print(result.table())
+    return _emit(args, result.document, lambda: write_comparison(result, system, args.out))
+
+
+def _fit(args: argparse.Namespace) -> int:
+    from shimmy_drake.analysis.identification import fit_parameters
+    from shimmy_drake.fit_job import fit_document, fit_options, write_fit
+    from shimmy_drake.measurements import read_frequency_measurement
+
+    system = load_system(args.system, args.overrides)
+    measured = [read_frequency_measurement(path) for path in args.measured]
+    free, constraints = fit_options(args.preset, args.free, args.keep_sum)
+    result = fit_parameters(system, args.tyre, measured, free, constraints,
+                            floor=_positive(args.floor, "--floor", "N/rad or N m/rad"))
+    if not args.json:
+        print(result.table())
+        print(f"objective (eq. C.1): {result.objective_start:.6g} -> "
+              f"{result.objective_fitted:.6g} ({result.evaluations} evaluations)")
+    return _emit(args, lambda: fit_document(result), lambda: write_fit(result, measured,
+                                                                       args.out))
+
+
 def _speeds(text: str) -> list[float]:
     try:
         speeds = [float(v) for v in text.split(",")]
@@ -435,7 +500,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         commands = {"modes": _modes, "analyze": _analyze, "step": _step, "bode": _bode,
                     "map": _map, "sweep": _sweep, "simulate": _simulate,
-                    "curves": _curves}
+                    "curves": _curves, "compare": _compare, "fit": _fit}
         return commands[args.command](args)
     except ShimmyError as error:
         print(f"shimmy-drake: error: {error}", file=sys.stderr)

@@ -149,7 +149,8 @@ class Tyre:
     # Order of the Pade approximant of the Von Schlippe delay (Kluiters: 2, eq. 2.16).
     pade_order: int = param("", "", Rule.ORDER, 2)
     # Slip law replacing the linear C_Falpha alpha' and -t_p C_Falpha alpha':
-    # "linear" (the thesis) or "fiala" (saturating at mu F_z, Blundell sec. 5.5).
+    # "linear" (the thesis), "fiala" (saturating at mu F_z, Blundell sec. 5.5),
+    # "magic_formula" (a .tir file) or "table" (a measured table, Blundell sec. 5.8).
     slip_law: str = param("", "", Rule.SLIP_LAW, "linear")
     # Friction coefficient mu [-] and vertical load F_z [N] of the Fiala law.
     friction_coefficient: float = param("mu", "-", Rule.POSITIVE, 1.0)
@@ -157,6 +158,9 @@ class Tyre:
     # Magic Formula property file (.tir path, or the name of one shipped with the package,
     # e.g. passenger_car_mf52) for slip_law = magic_formula.
     tir_file: str | None = optional("", "", Rule.TEXT)
+    # Characteristic table (CSV path, or the name of one shipped with the package, e.g.
+    # passenger_car_table) for slip_law = table: F_y, M_z over slip angle and load.
+    table_file: str | None = optional("", "", Rule.TEXT)
     belt: Belt = section(Belt)
     contact_patch: ContactPatch = section(ContactPatch)
 

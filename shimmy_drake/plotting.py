@@ -62,8 +62,9 @@ _LOAD_LABELS = {"Fy": "lateral force F_y [N]", "Mx": "overturning moment M_x [N 
                 "Mz": "self aligning moment M_z [N m]"}
 
 
-def plot_step_responses(responses: list, system_name: str) -> plt.Figure:
-    """F_y and M_z against travelled distance after a step (thesis figs 3.1, 3.3, 3.4)."""
+def plot_step_responses(responses: list, system_name: str, measured=None) -> plt.Figure:
+    """F_y and M_z against travelled distance after a step (thesis figs 3.1, 3.3, 3.4),
+    with a :class:`~shimmy_drake.measurements.StepMeasurement` as dots when given."""
     from shimmy_drake.analysis.rig_response import OUTPUTS
 
     first = responses[0]
@@ -75,6 +76,9 @@ def plot_step_responses(responses: list, system_name: str) -> plt.Figure:
             axis.plot(response.distance, response.loads[OUTPUTS.index(key)], color=colour,
                       label=tyre_label(response.tyre))
     for axis, key in zip(axes, ("Fy", "Mz"), strict=True):
+        if measured is not None and key in measured.loads:
+            axis.plot(measured.distance, measured.loads[key], ".", color="black",
+                      markersize=3, label="measured")
         axis.set_ylabel(_LOAD_LABELS[key])
         axis.grid(True, alpha=0.3)
         axis.axhline(0.0, color="black", linewidth=0.6)
@@ -85,9 +89,11 @@ def plot_step_responses(responses: list, system_name: str) -> plt.Figure:
     return figure
 
 
-def plot_bode(responses: list, system_name: str, exact=None) -> plt.Figure:
+def plot_bode(responses: list, system_name: str, exact=None, measured=None) -> plt.Figure:
     """Magnitude and phase of F_y, M_z and M_x per unit input (thesis figs 3.6-3.11); the
-    exact Von Schlippe delay, when given, dashed."""
+    exact Von Schlippe delay, when given, dashed; a
+    :class:`~shimmy_drake.measurements.MeasuredResponse`, when given, as dots (its phase
+    unwrapped from within 180 deg of the first model's)."""
     from shimmy_drake.analysis.rig_response import OUTPUTS
 
     first = responses[0]
@@ -105,6 +111,8 @@ def plot_bode(responses: list, system_name: str, exact=None) -> plt.Figure:
                             label=label)
             axes[0, column].loglog(response.frequency_hz, magnitude[row], **style_kw)
             axes[1, column].semilogx(response.frequency_hz, phase[row], **style_kw)
+    if measured is not None:
+        _plot_measured_bode(axes, measured, first)
     for column, key in enumerate(("Fy", "Mz", "Mx")):
         force_unit = "N" if key == "Fy" else "N m"
         axes[0, column].set_title(_LOAD_LABELS[key].split(" [")[0])
@@ -118,6 +126,24 @@ def plot_bode(responses: list, system_name: str, exact=None) -> plt.Figure:
                     f"V = {first.speed:.2f} m/s ({first.speed * 3.6:.0f} km/h)")
     figure.tight_layout()
     return figure
+
+
+def _plot_measured_bode(axes, measured, reference) -> None:
+    from shimmy_drake.analysis.model_error import wrap_deg
+    from shimmy_drake.analysis.rig_response import OUTPUTS
+
+    for column, key in enumerate(("Fy", "Mz", "Mx")):
+        if key not in measured.loads:
+            continue
+        values = measured.loads[key]
+        phase = np.degrees(np.unwrap(np.angle(values)))
+        start = np.interp(measured.frequency_hz[0], reference.frequency_hz,
+                          reference.phase_deg()[OUTPUTS.index(key)])
+        phase += start + wrap_deg(phase[0] - start) - phase[0]
+        style = dict(color="black", marker=".", linestyle="none", markersize=3,
+                     label="measured")
+        axes[0, column].loglog(measured.frequency_hz, np.abs(values), **style)
+        axes[1, column].semilogx(measured.frequency_hz, phase, **style)
 
 
 def plot_output_over_speeds(by_speed: dict, key: str, system_name: str) -> plt.Figure:

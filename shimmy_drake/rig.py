@@ -149,6 +149,13 @@ class Rig:
         self.tyre.set_speed(self.tyre.GetMyMutableContextFromRoot(context), speed)
         self.load.GetMyMutableContextFromRoot(context).get_mutable_numeric_parameter(0)[0] = speed
 
+    def set_system(self, context, system: System) -> None:
+        """Every numeric parameter of tyre and mount from ``system`` (speed included); the
+        structure (slip law, Pade order) stays that of the system the rig was built for."""
+        self.tyre.set_parameters(self.tyre.GetMyMutableContextFromRoot(context), system)
+        self.load.GetMyMutableContextFromRoot(context).get_mutable_numeric_parameter(
+            0).SetFromVector(mounting_parameters(system, self.tyre.rigid_wheel))
+
 
 def build_rig(system: System, tyre: str) -> Rig:
     """The rig diagram: input ``rim_acceleration``, outputs ``rim_force``, ``mounting_load``."""

@@ -26,14 +26,14 @@ class Rule(enum.Enum):
     CASTER = "must lie strictly between -89 and 89 degrees"
     ORDER = "must be a whole number from 1 to 10"
     TEXT = "must be a non-empty text"
-    SLIP_LAW = "must be one of: linear, fiala, magic_formula"
+    SLIP_LAW = "must be one of: linear, fiala, magic_formula, table"
 
     def holds(self, value: Any) -> bool:
         """Whether an already type-checked value satisfies the rule."""
         if self is Rule.TEXT:
             return bool(value.strip())
         if self is Rule.SLIP_LAW:
-            return value in ("linear", "fiala", "magic_formula")
+            return value in ("linear", "fiala", "magic_formula", "table")
         if self is Rule.ORDER:
             return 1 <= value <= 10
         if not math.isfinite(value):

@@ -1,6 +1,7 @@
 """System files: loading, overrides, and an error naming file, key, value and rule for every
 validation rule."""
 
+import math
 import re
 from pathlib import Path
 
@@ -38,12 +39,19 @@ def edited(old: str, new: str) -> str:
 
 def test_builtin_systems_load_with_table_values():
     assert builtin_systems() == ["collins_18x5.5_3100lb", "collins_18x5.5_775lb",
-                                 "passenger_car", "passenger_car_tyre", "truck"]
+                                 "passenger_car", "passenger_car_tyre",
+                                 "passenger_car_tyre_maurice", "truck"]
     car, truck = load_system("passenger_car"), load_system("truck")
     assert car.axle.caster_deg == 6.46 and car.axle.yaw_stiffness == 1.91e4  # table 4.1
     assert car.tyre.cornering_stiffness == 6.7e4 and car.tyre.belt.mass == 7.64  # table 3.1
     assert truck.rim.mass == 232.0 and truck.axle.steering_axis_offset == -0.019  # table 5.2
     assert truck.tyre.relaxation_length is None  # derived by eq. 2.43
+    before = load_system("passenger_car_tyre_maurice")  # table C.1, original values
+    assert before.tyre.belt.lateral_stiffness == 5.11e5 and before.rim.mass == 2.2
+    # Eq. C.2: the wheel totals that the optimization keeps.
+    assert math.isclose(before.rim.mass + before.tyre.belt.mass, 9.3)
+    assert math.isclose(before.rim.yaw_inertia + before.tyre.belt.yaw_inertia, 0.391)
+    assert math.isclose(before.rim.spin_inertia + before.tyre.belt.spin_inertia, 0.736)
 
 
 def test_every_key_of_the_design_table_exists():

@@ -62,8 +62,11 @@ class _PrescribedRimMotion(LeafSystem):
 
 
 def step_response(system: System, tyre: str, input_name: str, *, amplitude: float,
-                  speed: float, distance: float, samples: int = 401) -> StepResponse:
-    """Simulate a step of ``amplitude`` in ``input_name`` at ``speed``, out to ``distance``.
+                  speed: float, distance: float, samples: int = 401,
+                  distances: np.ndarray | None = None) -> StepResponse:
+    """Simulate a step of ``amplitude`` in ``input_name`` at ``speed``, out to ``distance``
+    (``samples`` points), or at the travelled ``distances`` [m] given (increasing, >= 0:
+    those of a measurement).
 
     As in the thesis (sec. 2.6, 3.2) the output is the tyre's load on the rim without the
     wheel's inertia terms. A step in a rim position (the yaw step) carries an impulse in its
@@ -72,6 +75,10 @@ def step_response(system: System, tyre: str, input_name: str, *, amplitude: floa
     control (Runge-Kutta 3, accuracy 1e-7).
     """
     check_input(input_name)
+    if distances is None:
+        distances = np.linspace(0.0, distance, samples)
+    distances = np.asarray(distances, dtype=float)
+    distance = float(distances[-1])
     builder = DiagramBuilder()
     source = builder.AddSystem(_PrescribedRimMotion(input_name, amplitude, speed))
     tyre_system = builder.AddSystem(tyre_class(tyre).from_system(system))
@@ -86,8 +93,7 @@ def step_response(system: System, tyre: str, input_name: str, *, amplitude: floa
     tyre_system.set_speed(tyre_context, speed)
     tyre_context.SetContinuousState(_impulse_response_start(tyre_system, tyre_context,
                                                             input_name, amplitude, speed))
-    distances = np.linspace(0.0, distance, samples)
-    loads = np.empty((3, samples))
+    loads = np.empty((3, distances.size))
     for i, s in enumerate(distances):
         simulator.AdvanceTo(s / speed)
         loads[:, i] = tyre_system.GetOutputPort("rim_force").Eval(tyre_context)
@@ -105,35 +111,58 @@ def _impulse_response_start(tyre_system, tyre_context, input_name: str, amplitud
     return tyre_system.EvalTimeDerivatives(probe).CopyToVector()
 
 
-def frequency_response(system: System, tyre: str, input_name: str, *, speed: float,
-                       frequency_hz: np.ndarray, inertia: bool = True,
-                       exact_delay: bool = False) -> FrequencyResponse:
-    """Load per unit input at the rim's mounting point, from Drake's linearization.
+class RigLinearization:
+    """The rig of one tyre model, built once, linearized for any numeric parameter values
+    of the same system (what a fit or a speed sweep changes): no rebuild per evaluation.
 
     The rig is linearized from ``rim_acceleration`` to ``mounting_load`` (``rim_force``
     when ``inertia`` is False); the acceleration a unit input needs is s^2 (Y, Psi)
-    (:func:`~shimmy_drake.rig.input_displacement`). ``exact_delay`` (Von Schlippe only)
-    replaces the Pade delay by exp(-s tau) in the string's contact forces.
+    (:func:`~shimmy_drake.rig.input_displacement`).
     """
-    rig = build_rig(system, tyre)
-    context = rig.diagram.CreateDefaultContext()
-    rig.set_speed(context, speed)
-    rig.diagram.get_input_port(0).FixValue(context, np.zeros(3))
-    output = rig.diagram.GetOutputPort("mounting_load" if inertia else "rim_force")
-    linear = Linearize(rig.diagram, context,
-                       input_port_index=rig.diagram.get_input_port(0).get_index(),
-                       output_port_index=output.get_index())
-    A, B, C, D = linear.A(), linear.B(), linear.C(), linear.D()
-    s = 2j * np.pi * np.asarray(frequency_hz, dtype=float)
-    Y, Psi = input_displacement(input_name, s, speed)
-    identity = np.eye(A.shape[0])
-    response = np.empty((3, s.size), dtype=complex)
-    for k, sk in enumerate(s):
-        acceleration = sk**2 * np.array([Y[k], Psi[k], 0.0])
-        response[:, k] = (C @ np.linalg.solve(sk * identity - A, B) + D) @ acceleration
+
+    def __init__(self, system: System, tyre: str):
+        self.rig = build_rig(system, tyre)
+        self.context = self.rig.diagram.CreateDefaultContext()
+        self.rig.diagram.get_input_port(0).FixValue(self.context, np.zeros(3))
+
+    def response(self, system: System, input_name: str, *, speed: float,
+                 frequency_hz: np.ndarray, inertia: bool = True) -> FrequencyResponse:
+        """Load per unit ``input_name`` at ``speed`` with the numeric values of ``system``."""
+        self.rig.set_system(self.context, dataclasses.replace(system, speed=speed))
+        diagram = self.rig.diagram
+        output = diagram.GetOutputPort("mounting_load" if inertia else "rim_force")
+        linear = Linearize(diagram, self.context,
+                           input_port_index=diagram.get_input_port(0).get_index(),
+                           output_port_index=output.get_index())
+        A, B, C, D = linear.A(), linear.B(), linear.C(), linear.D()
+        s = 2j * np.pi * np.asarray(frequency_hz, dtype=float)
+        Y, Psi = input_displacement(input_name, s, speed)
+        acceleration = s**2 * np.array([Y, Psi, np.zeros_like(s)])  # (3, frequencies)
+        identity = np.eye(A.shape[0])
+        response = np.empty((3, s.size), dtype=complex)
+        for k, sk in enumerate(s):
+            response[:, k] = (C @ np.linalg.solve(sk * identity - A, B) + D) @ acceleration[:, k]
+        return FrequencyResponse(self.rig.tyre_name, input_name, speed,
+                                 np.asarray(frequency_hz, float), response)
+
+
+def frequency_response(system: System, tyre: str, input_name: str, *, speed: float,
+                       frequency_hz: np.ndarray, inertia: bool = True,
+                       exact_delay: bool = False) -> FrequencyResponse:
+    """Load per unit input at the rim's mounting point, from Drake's linearization
+    (:class:`RigLinearization`). ``exact_delay`` (Von Schlippe only) replaces the Pade
+    delay by exp(-s tau) in the string's contact forces.
+    """
+    check_input(input_name)
+    result = RigLinearization(system, tyre).response(system, input_name, speed=speed,
+                                                     frequency_hz=frequency_hz,
+                                                     inertia=inertia)
     if exact_delay:
-        response += _exact_delay_correction(rig.system, speed, s, Y, Psi)
-    return FrequencyResponse(tyre, input_name, speed, np.asarray(frequency_hz, float), response)
+        s = 2j * np.pi * result.frequency_hz
+        Y, Psi = input_displacement(input_name, s, speed)
+        correction = _exact_delay_correction(system, speed, s, Y, Psi)
+        result = dataclasses.replace(result, response=result.response + correction)
+    return result
 
 
 def _exact_delay_correction(system: System, speed: float, s, Y, Psi) -> np.ndarray:

@@ -21,6 +21,7 @@ import numpy as np
 from pydrake.systems.framework import BasicVector_, LeafSystem_
 
 from shimmy_drake.derived import relaxation_length
+from shimmy_drake.errors import ShimmyError
 from shimmy_drake.parameters import System
 from shimmy_drake.tyres.slip_laws import SlipLaw
 
@@ -113,7 +114,13 @@ class TyreSystem:
     @classmethod
     def from_system(cls, system: System):
         """The tyre model with its default Context parameters taken from ``system``."""
-        return cls(cls.parameter_values(system), slip_law=slip_law_of(system))
+        law = slip_law_of(system)
+        if law.kind == "table" and not cls.rigid_wheel:
+            raise ShimmyError(
+                "tyre.slip_law = table: a measured table is the whole tyre's steady "
+                "characteristic; the rigid ring's slip acts behind the belt's compliance "
+                "(C_cFalpha, eq. 2.42), so use straight_tangent or von_schlippe with it")
+        return cls(cls.parameter_values(system), slip_law=law)
 
     def _declare_tyre_interface(
         self: LeafSystem_, T: type, defaults: Sequence[float], num_states: int,

@@ -17,6 +17,11 @@ Fiala (Blundell and Harty, sec. 5.5; the MSC.ADAMS Fiala model) with H = 1 - C|t
 and F_y = mu F_z sign(a), M_z = 0 beyond. Written in t and |t| t, the laws differentiate
 correctly at zero slip for AutoDiff (slope C and -t_p C: the small-slip slope is the
 cornering stiffness); the moment's lever is scaled so that its slope is the thesis's t_p.
+
+Table (Blundell's Interpolation method, :mod:`~shimmy_drake.tyres.characteristic_table`):
+F_y and M_z interpolated in a measured table at the tyre's vertical load. The measurement
+is the whole characteristic, so it replaces C_Falpha and t_p: the linear analysis then uses
+the table's slopes at zero slip.
 """
 
 import dataclasses
@@ -43,6 +48,8 @@ class SlipLaw:
     vertical_load: float = 0.0  # F_z [N]
     # Magic Formula coefficients of a .tir file (see tyres/tir.py), for magic_formula.
     coefficients: dict = dataclasses.field(default_factory=dict, compare=False)
+    # F_y and M_z curves of a characteristic table at the vertical load, for table.
+    table: tuple | None = dataclasses.field(default=None, compare=False)
 
     @classmethod
     def from_tyre(cls, tyre) -> "SlipLaw":
@@ -53,13 +60,24 @@ class SlipLaw:
         kind = getattr(tyre, "slip_law", "linear")
         if kind != "linear" and tyre.vertical_load is None:
             raise ShimmyError(f"tyre.slip_law = {kind} needs tyre.vertical_load (F_z, N)")
-        coefficients = {}
+        coefficients, table = {}, None
         if kind == "magic_formula":
             if not tyre.tir_file:
                 raise ShimmyError("tyre.slip_law = magic_formula needs tyre.tir_file")
             coefficients = read_tir(tir_path(tyre.tir_file))
+        if kind == "table":
+            from shimmy_drake.tyres.characteristic_table import (
+                read_characteristic_table,
+                table_path,
+            )
+
+            if not tyre.table_file:
+                raise ShimmyError("tyre.slip_law = table needs tyre.table_file (a "
+                                  "characteristic table CSV, or passenger_car_table)")
+            table = read_characteristic_table(table_path(tyre.table_file)).at_load(
+                tyre.vertical_load)
         return cls(kind, getattr(tyre, "friction_coefficient", 1.0),
-                   getattr(tyre, "vertical_load", None) or 0.0, coefficients)
+                   getattr(tyre, "vertical_load", None) or 0.0, coefficients, table)
 
     def _load(self) -> dict:
         """Magic Formula factors at the vertical load (MF 5.2, pure slip, no camber)."""
@@ -84,6 +102,8 @@ class SlipLaw:
         """Lateral force [N] at slip angle ``slip`` [rad] for cornering stiffness [N/rad]."""
         if self.kind == "linear":
             return stiffness * slip
+        if self.kind == "table":
+            return self.table[0](slip)
         if self.kind == "magic_formula":
             f = self._load()
             x = stiffness / (f["C"] * f["D"]) * slip  # B alpha, with B C D = the stiffness
@@ -101,6 +121,8 @@ class SlipLaw:
         """Aligning moment [N m] at slip angle ``slip`` [rad]; slope -trail * stiffness."""
         if self.kind == "linear":
             return -trail * stiffness * slip
+        if self.kind == "table":
+            return self.table[1](slip)
         if self.kind == "magic_formula":
             f = self._load()
             x = f["B_t"] * slip

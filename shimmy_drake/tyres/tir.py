@@ -61,12 +61,18 @@ def read_tir(path: str | Path) -> dict[str, float]:
 DATA_DIR = Path(__file__).parent / "data"
 
 
-def tir_path(name: str) -> Path:
-    """A ``.tir`` path as given, or a file shipped in ``shimmy_drake/tyres/data``."""
+def shipped_file(name: str, suffix: str, key: str) -> Path:
+    """A path as given, or the file ``name`` + ``suffix`` shipped in ``shimmy_drake/tyres/data``
+    (``key`` names the system-file key in the error)."""
     path = Path(name)
     if path.is_file():
         return path
-    shipped = DATA_DIR / (name if name.endswith(".tir") else f"{name}.tir")
+    shipped = DATA_DIR / (name if name.endswith(suffix) else f"{name}{suffix}")
     if shipped.is_file():
         return shipped
-    raise ShimmyError(f"tyre.tir_file '{name}': no such file, nor one shipped in {DATA_DIR}")
+    raise ShimmyError(f"{key} '{name}': no such file, nor one shipped in {DATA_DIR}")
+
+
+def tir_path(name: str) -> Path:
+    """A ``.tir`` path as given, or a file shipped in ``shimmy_drake/tyres/data``."""
+    return shipped_file(name, ".tir", "tyre.tir_file")
