@@ -83,7 +83,8 @@ def _parser() -> argparse.ArgumentParser:
     curves = commands.add_parser("curves", help="steady-state tyre curves on a flat-bed rig")
     _system_options(curves, speed=False)
     curves.set_defaults(system="passenger_car_tyre")
-    curves.add_argument("--law", default="fiala", help="slip law (default: fiala)")
+    curves.add_argument("--law", default="fiala",
+                        help="slip law: fiala, magic_formula or table (default: fiala)")
     curves.add_argument("--loads", default="200,400,600,800", metavar="KG[,KG...]",
                         help="vertical loads [kg] (default: Blundell's 200,400,600,800)")
     curves.add_argument("--slip", default="-10:10:81", metavar="START:STOP:N",

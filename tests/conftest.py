@@ -79,3 +79,14 @@ def ring_symbols(system: System) -> RingSymbols:
         c_cy=patch.lateral_stiffness, k_cy=patch.lateral_damping,
         c_cpsi=patch.yaw_stiffness, k_cpsi=patch.yaw_damping,
     )
+
+
+def assert_file_refused(tmp_path: Path, reader, text: str, message: str) -> None:
+    """``reader`` refuses a file holding ``text`` with an error naming it and ``message``."""
+    from shimmy_drake.errors import ShimmyError
+
+    path = tmp_path / "bad.csv"
+    path.write_text(text)
+    with pytest.raises(ShimmyError) as error:
+        reader(path)
+    assert str(path) in str(error.value) and message in str(error.value)

@@ -52,7 +52,8 @@ class PiecewiseCubic:
         return ((c[0] * dx + c[1]) * dx + c[2]) * dx + c[3]
 
     def __call__(self, x: Any) -> Any:
-        ends = (self._piece(self.breaks[0], 0), self._piece(self.breaks[-1], -1))
+        last = self.breaks.size - 2
+        ends = (self._piece(self.breaks[0], 0), self._piece(self.breaks[-1], last))
         if isinstance(x, Variable):
             x = Expression(x)
         if isinstance(x, Expression):
