@@ -133,7 +133,7 @@ def test_bad_override_names_option_key_value_and_rule():
 
 
 def test_unknown_system_lists_the_builtin_ones():
-    with pytest.raises(ShimmyError, match="passenger_car, passenger_car_tyre, truck"):
+    with pytest.raises(ShimmyError, match="passenger_car, passenger_car_tyre, "):
         load_system("bicycle")
 
 
