@@ -13,6 +13,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import matplotlib.pyplot as plt
+import numpy as np
 
 from shimmy_drake.analysis.model_error import magnitude_error, phase_error, step_error
 from shimmy_drake.analysis.rig_response import (
@@ -26,6 +27,8 @@ from shimmy_drake.output import save_figure, write_csv, write_text
 from shimmy_drake.parameters import System
 from shimmy_drake.plotting import plot_bode, plot_step_responses
 from shimmy_drake.tyres import tyre_label
+
+PLOT_POINTS = 300  # frequencies of the model curves drawn over a measurement
 
 
 @dataclasses.dataclass(frozen=True)
@@ -93,12 +96,15 @@ def _compare_steps(system: System, tyres: Sequence[str], measured: StepMeasureme
     return Comparison(measured, errors, responses)
 
 
-def model_responses(system: System, tyre: str,
-                    measured: FrequencyMeasurement) -> list[FrequencyResponse]:
-    """The model's frequency response at each measured speed and frequency."""
+def model_responses(system: System, tyre: str, measured: FrequencyMeasurement,
+                    points: int | None = None) -> list[FrequencyResponse]:
+    """The model's frequency response at each measured speed and frequency, or at ``points``
+    log-spaced frequencies over the measured range (for plots)."""
     rig = RigLinearization(system, tyre)
-    return [rig.response(system, measured.input, speed=m.speed, frequency_hz=m.frequency_hz)
-            for m in measured.responses]
+    return [rig.response(system, measured.input, speed=m.speed, frequency_hz=(
+        m.frequency_hz if points is None
+        else np.geomspace(m.frequency_hz[0], m.frequency_hz[-1], points)))
+        for m in measured.responses]
 
 
 def _compare_frequency(system: System, tyres: Sequence[str], measured: FrequencyMeasurement):
@@ -126,9 +132,11 @@ def write_comparison(comparison: Comparison, system: System, out: Path) -> list[
         figures = {f"{stem}_step.png": plot_step_responses(
             list(comparison.responses.values()), system.name, measured=measured)}
     else:
+        dense = {tyre: model_responses(system, tyre, measured, PLOT_POINTS)
+                 for tyre in comparison.responses}
         figures = {f"{stem}_{m.speed * 3.6:.0f}kmh.png": plot_bode(
-            [comparison.responses[t][k] for t in comparison.responses], system.name,
-            measured=m) for k, m in enumerate(measured.responses)}
+            [dense[t][k] for t in dense], system.name, measured=m)
+            for k, m in enumerate(measured.responses)}
     for name, figure in figures.items():
         paths.append(save_figure(figure, out / name))
         plt.close(figure)

@@ -13,7 +13,7 @@ from shimmy_drake.analysis.identification import (
     FreeParameter,
     SumConstraint,
 )
-from shimmy_drake.comparison import model_responses
+from shimmy_drake.comparison import PLOT_POINTS, model_responses
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.measurements import FrequencyMeasurement
 from shimmy_drake.output import save_figure, write_csv, write_text
@@ -113,8 +113,8 @@ def write_fit(fit: Fit, measured: list[FrequencyMeasurement], out: Path) -> list
                        [[" ".join(p.keys), p.start, p.fitted, p.ratio, p.lower, p.upper,
                          p.bound] for p in fit.parameters])]
     for measurement in measured:
-        before = model_responses(fit.start, fit.tyre, measurement)
-        after = model_responses(fit.fitted, fit.tyre, measurement)
+        before = model_responses(fit.start, fit.tyre, measurement, PLOT_POINTS)
+        after = model_responses(fit.fitted, fit.tyre, measurement, PLOT_POINTS)
         for data, start, end in zip(measurement.responses, before, after, strict=True):
             figure = plot_bode([dataclasses.replace(start, tyre=f"{fit.tyre}, start"),
                                 dataclasses.replace(end, tyre=f"{fit.tyre}, fitted")],
