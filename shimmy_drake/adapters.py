@@ -9,7 +9,7 @@ every plant, so every tyre model works on every plant.
 import numpy as np
 from pydrake.autodiffutils import AutoDiffXd
 from pydrake.common.value import AbstractValue
-from pydrake.math import RigidTransform_, RollPitchYaw_
+from pydrake.math import RigidTransform_
 from pydrake.multibody.math import SpatialForce_, SpatialVelocity_
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce_
 from pydrake.multibody.tree import BodyIndex
@@ -34,9 +34,10 @@ def RimMotionSensor_(T):
         def _construct(self, body_index: int, converter=None):
             LeafSystem_[T].__init__(self, converter)
             self._body_index = int(body_index)
-            self._roll_pitch_yaw = RollPitchYaw_[T]  # looked up once: it is on the hot path
-            self.DeclareAbstractInputPort("body_poses", AbstractValue.Make([RigidTransform_[T]()]))
-            self.DeclareAbstractInputPort(
+            # The ports are kept: looking them up by index costs as much as evaluating them.
+            self._poses = self.DeclareAbstractInputPort(
+                "body_poses", AbstractValue.Make([RigidTransform_[T]()]))
+            self._velocities = self.DeclareAbstractInputPort(
                 "body_spatial_velocities", AbstractValue.Make([SpatialVelocity_[T]()])
             )
             self.DeclareVectorOutputPort("rim_motion", len(RIM_MOTION), self._calc_rim_motion)
@@ -45,9 +46,9 @@ def RimMotionSensor_(T):
             Impl._construct(self, other._body_index, converter=converter)
 
         def _calc_rim_motion(self, context, output):
-            pose = self.get_input_port(0).Eval(context)[self._body_index]
-            velocity = self.get_input_port(1).Eval(context)[self._body_index]
-            rpy = self._roll_pitch_yaw(pose.rotation())
+            pose = self._poses.Eval(context)[self._body_index]
+            velocity = self._velocities.Eval(context)[self._body_index]
+            rpy = pose.rotation().ToRollPitchYaw()  # a third of RollPitchYaw_[T](rotation)
             rpy_rate = rpy.CalcRpyDtFromAngularVelocityInParent(velocity.rotational())
             output.SetFromVector([
                 pose.translation()[1], rpy.yaw_angle(), rpy.roll_angle(),
@@ -74,7 +75,7 @@ def RimForceApplier_(T):
             self._force.body_index = BodyIndex(self._body_index)
             self._force.p_BoBq_B = np.zeros(3)
             self._spatial_force = SpatialForce_[T]
-            self.DeclareVectorInputPort("rim_force", len(RIM_FORCE))
+            self._rim_force = self.DeclareVectorInputPort("rim_force", len(RIM_FORCE))
             self.DeclareAbstractOutputPort(
                 "spatial_forces",
                 lambda: AbstractValue.Make([ExternallyAppliedSpatialForce_[T]()]),
@@ -85,12 +86,11 @@ def RimForceApplier_(T):
             Impl._construct(self, other._body_index, converter=converter)
 
         def _calc_spatial_forces(self, context, output):
-            lateral_force, roll_moment, yaw_moment = self.get_input_port(0).Eval(context)
+            lateral_force, roll_moment, yaw_moment = self._rim_force.Eval(context).tolist()
             zero = 0.0 * lateral_force
+            # [tau; f], road-frame axes
             self._force.F_Bq_W = self._spatial_force(
-                tau=np.array([roll_moment, zero, yaw_moment]),
-                f=np.array([zero, lateral_force, zero]),
-            )
+                np.array([roll_moment, zero, yaw_moment, zero, lateral_force, zero]))
             output.set_value([self._force])
 
     return Impl
@@ -125,7 +125,7 @@ def SteeringMoments_(T):
             defaults = np.zeros(len(self.PARAMETERS))
             defaults[self.PARAMETERS.index("kingpin_friction_width")] = 1.0
             self.DeclareNumericParameter(BasicVector_[T](defaults))
-            self.DeclareVectorInputPort("state", 2 * self._n)
+            self._state = self.DeclareVectorInputPort("state", 2 * self._n)
             self.DeclareVectorOutputPort("generalized_force", self._n, self._calc)
 
         def _construct_copy(self, other, converter=None):
@@ -139,12 +139,12 @@ def SteeringMoments_(T):
 
         def _calc(self, context, output):
             moment, start, stop, friction, width, play, stiffness = (
-                context.get_numeric_parameter(0).CopyToVector())
+                context.get_numeric_parameter(0).CopyToVector().tolist())
             pulsing = start <= context.get_time() < stop
             if not (pulsing or friction != 0.0 or play != 0.0):
                 output.SetZero()  # the common case: nothing acts, the state is not read
                 return
-            x = self.get_input_port(0).Eval(context)
+            x = self._state.Eval(context)
             angle, rate = x[self._index], x[self._n + self._index]
             total = 0.0 * angle + (moment if pulsing else 0.0)
             if friction != 0.0:

@@ -13,9 +13,8 @@ The tyre's parameters, forward speed V included, are a numeric parameter vector 
 Context, so that a sweep changes them without rebuilding the diagram.
 """
 
-import dataclasses
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from pydrake.systems.framework import BasicVector_, LeafSystem_
@@ -28,9 +27,9 @@ RIM_MOTION = ("y_r", "psi_r", "gamma_r", "dy_r", "dpsi_r", "dgamma_r")
 RIM_FORCE = ("F_y", "M_x", "M_z")
 
 
-@dataclasses.dataclass(frozen=True)
-class ContactMotion:
-    """Motion of the contact centre of a rigid wheel (thesis eq. 2.46)."""
+class ContactMotion(NamedTuple):
+    """Motion of the contact centre of a rigid wheel (thesis eq. 2.46); a tuple, as it is
+    made at every derivative evaluation."""
 
     # Lateral position y_c = y_r + R gamma_r [m] and its rate [m/s].
     y: Any
@@ -122,21 +121,20 @@ class TyreSystem:
         if len(defaults) != len(self.PARAMETERS):
             raise ValueError(f"expected {len(self.PARAMETERS)} parameters, got {len(defaults)}")
         self._defaults = np.asarray(defaults, dtype=float)
-        self._float = T is float  # float vectors can be read without a copy
         self.DeclareNumericParameter(BasicVector_[T](self._defaults))
-        self.DeclareVectorInputPort("rim_motion", len(RIM_MOTION))
+        self._rim_motion = self.DeclareVectorInputPort("rim_motion", len(RIM_MOTION))
         self.DeclareContinuousState(num_states)
         prerequisites = {self.xc_ticket(), self.all_parameters_ticket()}
         if feedthrough:
             prerequisites.add(self.all_input_ports_ticket())
-        self.DeclareVectorOutputPort(
+        self._rim_force = self.DeclareVectorOutputPort(
             "rim_force", len(RIM_FORCE), calc_rim_force, prerequisites_of_calc=prerequisites,
         )
 
     def parameters(self, context) -> dict[str, Any]:
         """The tyre's Context parameters by name (``speed``, ``cornering_stiffness``, ...)."""
-        vector = context.get_numeric_parameter(0)
-        values = vector.value() if self._float else vector.CopyToVector()
+        # Python scalars (tolist): their arithmetic is faster than numpy's on the hot path.
+        values = context.get_numeric_parameter(0).CopyToVector().tolist()
         return dict(zip(self.PARAMETERS, values, strict=True))
 
     def set_parameters(self, context, system: System) -> None:

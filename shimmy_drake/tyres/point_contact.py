@@ -57,7 +57,7 @@ def PointContactTyre_(T):
             """(dDelta/dt, dpsi_t/dt or None, F_y, psi_t) at the current state and input."""
             p = self.parameters(context)
             x = context.get_continuous_state_vector().CopyToVector()
-            _, psi_r, _, dy_r, _, _ = self.get_input_port(0).Eval(context)
+            _, psi_r, _, dy_r, _, _ = self._rim_motion.Eval(context).tolist()
             V, k_1, c_L, c = (p["speed"], p["lateral_stiffness"], p["lateral_damping"],
                               p["yaw_coefficient"])
             if self._lag:

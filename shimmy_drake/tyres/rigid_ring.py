@@ -18,6 +18,8 @@ SLIP_LAGS = {
     "phi_prime_c": 1.0, "phi_prime_F2": 0.5,  # turn slip for F_y, eq. 2.31-2.32
     "phi_prime_1": 0.5, "phi_prime_2": 1.0 / 1.5,  # turn slip for M_z, eq. 2.34-2.35
 }
+# (name, fraction, driven by side slip) of each lag, for the hot path.
+_LAGS = tuple((name, fraction, name.startswith("alpha")) for name, fraction in SLIP_LAGS.items())
 POSITIONS = ("y_b", "psi_b", "gamma_b", "y_c", "psi_c")
 VELOCITIES = ("dy_b", "dpsi_b", "dgamma_b", "dy_c", "dpsi_c")
 
@@ -84,7 +86,7 @@ def RigidRingTyre_(T):
             Impl._construct(self, other._defaults, other.slip_law, converter=converter)
 
         def _state(self, context) -> dict:
-            x = context.get_continuous_state_vector().CopyToVector()
+            x = context.get_continuous_state_vector().CopyToVector().tolist()
             return dict(zip(self.state_names, x, strict=True))
 
         def _rim_belt_loads(self, p: dict, x: dict, u) -> list:
@@ -102,10 +104,10 @@ def RigidRingTyre_(T):
 
         def DoCalcTimeDerivatives(self, context, derivatives):
             p, x = self.parameters(context), self._state(context)
-            u = self.get_input_port(0).Eval(context)
+            # The rim-belt loads are the rim_force output, already evaluated for the plant.
+            F_b, M_bx, M_bz = self._rim_force.Eval(context).tolist()
             spin = p["speed"] / p["effective_radius"]
             R, V = p["loaded_radius"], p["speed"]
-            F_b, M_bx, M_bz = self._rim_belt_loads(p, x, u)
             F_c = (p["c_cy"] * (x["y_c"] - x["y_b"] - R * x["gamma_b"])
                    + p["k_cy"] * (x["dy_c"] - x["dy_b"] - R * x["dgamma_b"]))
             M_c = (p["c_cpsi"] * (x["psi_c"] - x["psi_b"])
@@ -120,12 +122,11 @@ def RigidRingTyre_(T):
             ]
             side_slip = V * x["psi_c"] - x["dy_c"]  # V alpha, eq. 2.2 and 2.24
             turn_slip = -x["dpsi_c"]  # V phi, eq. 2.30
-            lags = []
-            for name, fraction in SLIP_LAGS.items():
-                drive = side_slip if name.startswith("alpha") else turn_slip
-                lags.append((drive - V * x[name]) / (fraction * p["half_contact_length"]))
+            a = p["half_contact_length"]
+            lags = [((side_slip if side else turn_slip) - V * x[name]) / (fraction * a)
+                    for name, fraction, side in _LAGS]
             velocities = [x[name] for name in VELOCITIES]
-            derivatives.get_mutable_vector().SetFromVector(velocities + accelerations + lags)
+            derivatives.SetFromVector(velocities + accelerations + lags)
 
         def _slip_loads(self, p: dict, x: dict) -> tuple:
             """F_y and M_z at the contact patch (eq. 2.27, 2.29, 2.33, 2.36, 2.38, 2.39)."""
@@ -142,7 +143,8 @@ def RigidRingTyre_(T):
 
         def _calc_rim_force(self, context, output):
             p, x = self.parameters(context), self._state(context)
-            output.SetFromVector(self._rim_belt_loads(p, x, self.get_input_port(0).Eval(context)))
+            u = self._rim_motion.Eval(context).tolist()
+            output.SetFromVector(self._rim_belt_loads(p, x, u))
 
     return Impl
 

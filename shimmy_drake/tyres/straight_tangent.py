@@ -44,16 +44,17 @@ def StraightTangentTyre_(T):
 
         def DoCalcTimeDerivatives(self, context, derivatives):
             p = self.parameters(context)
-            contact = rigid_wheel_contact(self.get_input_port(0).Eval(context), p["loaded_radius"])
-            alpha = context.get_continuous_state_vector()[0]
+            contact = rigid_wheel_contact(self._rim_motion.Eval(context).tolist(),
+                                          p["loaded_radius"])
+            alpha = context.get_continuous_state_vector().GetAtIndex(0)
             V = p["speed"]
             rate = (V * (contact.psi - alpha) - contact.dy
                     - p["half_contact_length"] * contact.dpsi) / p["relaxation_length"]
-            derivatives.get_mutable_vector().SetAtIndex(0, rate)
+            derivatives.SetFromVector([rate])
 
         def _calc_rim_force(self, context, output):
             p = self.parameters(context)
-            alpha = context.get_continuous_state_vector()[0]
+            alpha = context.get_continuous_state_vector().GetAtIndex(0)
             lateral_force = self.slip_law.force(alpha, p["cornering_stiffness"])
             moment = self.slip_law.moment(alpha, p["cornering_stiffness"], p["pneumatic_trail"])
             output.SetFromVector(contact_load_on_rim(lateral_force, moment, p["loaded_radius"]))

@@ -89,7 +89,8 @@ def VonSchlippeTyre_(T):
         def _evaluate(self, context) -> tuple:
             """Parameters, contact motion, z and its derivatives up to order n + 1."""
             p = self.parameters(context)
-            contact = rigid_wheel_contact(self.get_input_port(0).Eval(context), p["loaded_radius"])
+            contact = rigid_wheel_contact(self._rim_motion.Eval(context).tolist(),
+                                          p["loaded_radius"])
             z = context.get_continuous_state_vector().CopyToVector()
             _, q = self._polynomials(p)
             drive = contact.y + (p["relaxation_length"] + p["half_contact_length"]) * contact.psi
