@@ -79,11 +79,12 @@ def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float
     history = np.empty((len(state), samples))
     forces = np.empty((3, samples))
     tyre_context = model.tyre.GetMyContextFromRoot(context)
+    rim_force = model.tyre.GetOutputPort("rim_force")
     steering = model.state_names.index("psi_a")
     for k, t in enumerate(times):
         simulator.AdvanceTo(t)
         history[:, k] = diagram_context.get_continuous_state_vector().CopyToVector()
-        forces[:, k] = model.tyre.GetOutputPort("rim_force").Eval(tyre_context)
+        forces[:, k] = rim_force.Eval(tyre_context)
         if not np.all(np.isfinite(history[:, k])) or abs(history[steering, k]) > \
                 MAX_STEERING_ANGLE:
             raise ShimmyError(

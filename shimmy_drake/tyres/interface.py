@@ -17,7 +17,8 @@ from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple
 
 import numpy as np
-from pydrake.systems.framework import BasicVector_, LeafSystem_
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import BasicVector_, LeafSystem_, ValueProducer
 
 from shimmy_drake.derived import relaxation_length
 from shimmy_drake.parameters import System
@@ -130,12 +131,21 @@ class TyreSystem:
         self._rim_force = self.DeclareVectorOutputPort(
             "rim_force", len(RIM_FORCE), calc_rim_force, prerequisites_of_calc=prerequisites,
         )
+        # The parameters by name, recomputed only when a parameter changes.
+        self._parameters = self.DeclareCacheEntry(
+            "parameters",
+            ValueProducer(allocate=lambda: AbstractValue.Make({}), calc=self._calc_parameters),
+            prerequisites_of_calc={self.all_parameters_ticket()},
+        )
+
+    def _calc_parameters(self, context, value) -> None:
+        values = context.get_numeric_parameter(0).CopyToVector().tolist()
+        value.set_value(dict(zip(self.PARAMETERS, values, strict=True)))
 
     def parameters(self, context) -> dict[str, Any]:
-        """The tyre's Context parameters by name (``speed``, ``cornering_stiffness``, ...)."""
-        # Python scalars (tolist): their arithmetic is faster than numpy's on the hot path.
-        values = context.get_numeric_parameter(0).CopyToVector().tolist()
-        return dict(zip(self.PARAMETERS, values, strict=True))
+        """The tyre's Context parameters by name (``speed``, ``cornering_stiffness``, ...),
+        as Python scalars; the dict is the Context's cached value, not to be modified."""
+        return self._parameters.Eval(context)
 
     def set_parameters(self, context, system: System) -> None:
         """Write the parameters of ``system`` (speed included) into this tyre's Context."""
