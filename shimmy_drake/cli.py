@@ -154,6 +154,9 @@ def _measurement_parsers(commands) -> None:
                           "TOTAL defaults to the starting sum; may repeat")
     fit.add_argument("--floor", type=float, default=10.0,
                      help="absolute term of the objective eq. C.1 (default: 10, the thesis's)")
+    fit.add_argument("--objective", choices=("c1", "relative"), default="c1",
+                     help="c1: eq. C.1, each part relative to itself (default); relative: "
+                          "relative to |H|, robust to noise proportional to |H|")
 
 
 def _rig_parsers(commands) -> None:
@@ -478,10 +481,11 @@ def _fit(args: argparse.Namespace) -> int:
     measured = [read_frequency_measurement(path) for path in args.measured]
     free, constraints = fit_options(args.preset, args.free, args.keep_sum)
     result = fit_parameters(system, args.tyre, measured, free, constraints,
-                            floor=_positive(args.floor, "--floor", "N/rad or N m/rad"))
+                            floor=_positive(args.floor, "--floor", "N/rad or N m/rad"),
+                            objective=args.objective)
     if not args.json:
         print(result.table())
-        print(f"objective (eq. C.1): {result.objective_start:.6g} -> "
+        print(f"objective ({args.objective}): {result.objective_start:.6g} -> "
               f"{result.objective_fitted:.6g} ({result.evaluations} evaluations)")
     return _emit(args, lambda: fit_document(result), lambda: write_fit(result, measured,
                                                                        args.out))

@@ -83,7 +83,8 @@ def fit_options(preset: str | None, free: list[str], sums: list[str]) -> tuple[l
 
 
 def fit_document(fit: Fit) -> dict:
-    return {"tyre": fit.tyre, "objective_start": fit.objective_start,
+    return {"tyre": fit.tyre, "objective": fit.objective,
+            "objective_start": fit.objective_start,
             "objective_fitted": fit.objective_fitted, "evaluations": fit.evaluations,
             "parameters": [{"keys": list(p.keys), "start": p.start, "fitted": p.fitted,
                             "ratio": p.ratio, "range": [p.lower, p.upper], "bound": p.bound,
@@ -94,7 +95,8 @@ def fitted_yaml(fit: Fit, measured: list[FrequencyMeasurement]) -> str:
     """The fitted system file, headed by what was fitted to what."""
     system = dataclasses.replace(fit.fitted, name=f"{fit.start.name}, fitted")
     sources = ", ".join(str(m.path) for m in measured)
-    lines = [f"Fitted by shimmy-drake fit ({fit.tyre}, eq. C.1) to {sources}",
+    objective = "eq. C.1" if fit.objective == "c1" else f"objective {fit.objective}"
+    lines = [f"Fitted by shimmy-drake fit ({fit.tyre}, {objective}) to {sources}",
              f"objective {fit.objective_start:.6g} -> {fit.objective_fitted:.6g} in "
              f"{fit.evaluations} evaluations; free parameters [% of start]:"]
     lines += [f"  {', '.join(p.keys)}: {100 * p.ratio:.1f} % "

@@ -93,3 +93,24 @@ def test_an_ill_posed_fit_is_refused(free, constraints, message):
     measured = synthetic(SYSTEM, "rigid_ring", "yaw", 0.0)
     with pytest.raises(ShimmyError, match=message):
         fit_parameters(SYSTEM, "rigid_ring", [measured], free, constraints)
+
+
+def test_relative_objective_with_noise_proportional_to_the_magnitude():
+    """Noise proportional to |H| (complex Gaussian): the relative objective recovers the
+    parameters; eq. C.1's per-part weighting is dominated by the zero crossings of the parts."""
+    truth = with_values(SYSTEM, {"tyre.belt.lateral_stiffness": 1.15 * 6.39e5,
+                                 "tyre.belt.yaw_stiffness": 0.88 * 2.02e4,
+                                 "tyre.belt.camber_stiffness": 0.88 * 2.02e4})
+    rng = np.random.default_rng(3)
+    clean = synthetic(truth, "rigid_ring", "yaw", 0.0)
+    noisy = FrequencyMeasurement(clean.path, "yaw", tuple(
+        MeasuredResponse(m.speed, m.frequency_hz, {
+            key: h * (1 + 0.02 * (rng.standard_normal(h.size) + 1j * rng.standard_normal(h.size)))
+            for key, h in m.loads.items()}) for m in clean.responses))
+    free = [FreeParameter(("tyre.belt.lateral_stiffness",)),
+            FreeParameter(("tyre.belt.yaw_stiffness", "tyre.belt.camber_stiffness"))]
+    fit = fit_parameters(SYSTEM, "rigid_ring", [noisy], free, objective="relative")
+    for key in ("tyre.belt.lateral_stiffness", "tyre.belt.yaw_stiffness"):
+        assert value_of(fit.fitted, key) == pytest.approx(value_of(truth, key), rel=0.02), key
+    with pytest.raises(ShimmyError, match="choose c1 or relative"):
+        fit_parameters(SYSTEM, "rigid_ring", [noisy], free, objective="l1")

@@ -23,7 +23,7 @@ from collections.abc import Sequence
 import numpy as np
 from scipy.optimize import least_squares
 
-from shimmy_drake.analysis.model_error import OBJECTIVE_FLOOR, objective_residuals
+from shimmy_drake.analysis.model_error import OBJECTIVE_FLOOR, OBJECTIVES
 from shimmy_drake.analysis.rig_response import OUTPUTS, RigLinearization
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.measurements import FrequencyMeasurement
@@ -77,10 +77,11 @@ class Fit:
     """The result of :func:`fit_parameters`."""
 
     tyre: str
+    objective: str  # "c1" (eq. C.1) or "relative"
     start: System
     fitted: System
     parameters: list[FittedParameter]
-    objective_start: float  # eq. C.1 summed over every vector
+    objective_start: float  # the objective (eq. C.1 by default) summed over every vector
     objective_fitted: float
     evaluations: int
     message: str
@@ -112,8 +113,11 @@ class _Problem:
 
     def __init__(self, system: System, tyre: str, measurements: Sequence[FrequencyMeasurement],
                  free: Sequence[FreeParameter], constraints: Sequence[SumConstraint],
-                 floor: float):
+                 floor: float, objective: str):
+        if objective not in OBJECTIVES:
+            raise ShimmyError(f"fit: objective '{objective}': choose {' or '.join(OBJECTIVES)}")
         self.system, self.free, self.floor = system, list(free), floor
+        self.residuals_of = OBJECTIVES[objective]
         self.measurements = list(measurements)
         self.starts = [[_start_value(system, key) for key in p.keys] for p in self.free]
         _check_free(system, tyre, self.free, self.starts)
@@ -162,8 +166,8 @@ class _Problem:
             for data in measurement.responses:
                 model = self.rig.response(system, measurement.input, speed=data.speed,
                                           frequency_hz=data.frequency_hz)
-                result += [objective_residuals(model.response[OUTPUTS.index(key)], values,
-                                               self.floor)
+                result += [self.residuals_of(model.response[OUTPUTS.index(key)], values,
+                                             self.floor)
                            for key, values in data.loads.items()]
         return result
 
@@ -243,10 +247,11 @@ def _links(free: Sequence[FreeParameter], starts: list[list[float]],
 
 def fit_parameters(system: System, tyre: str, measurements: Sequence[FrequencyMeasurement],
                    free: Sequence[FreeParameter], constraints: Sequence[SumConstraint] = (),
-                   *, floor: float = OBJECTIVE_FLOOR) -> Fit:
+                   *, floor: float = OBJECTIVE_FLOOR, objective: str = "c1") -> Fit:
     """Fit the ``free`` parameters of ``tyre`` on the rig to the measured frequency
-    responses (eq. C.1 summed over every load and speed), keeping ``constraints``."""
-    problem = _Problem(system, tyre, measurements, free, constraints, floor)
+    responses, keeping ``constraints``: the ``objective`` (eq. C.1, or ``relative``; see
+    :mod:`~shimmy_drake.analysis.model_error`) summed over every load and speed."""
+    problem = _Problem(system, tyre, measurements, free, constraints, floor, objective)
     lower, upper = problem.bounds()
     x0 = np.clip(np.ones(len(lower)), lower, upper)
     start = float(np.sum(problem.residuals(x0) ** 2))
@@ -260,5 +265,5 @@ def fit_parameters(system: System, tyre: str, measurements: Sequence[FrequencyMe
                  else "upper" if p.upper - factor < _ON_BOUND * span else "")
         rows.append(FittedParameter(p.keys, problem.starts[i][0], problem.starts[i][0] * factor,
                                     p.lower, p.upper, bound, i not in problem.independent))
-    return Fit(tyre, system, problem.system_at(factors), rows, start,
+    return Fit(tyre, objective, system, problem.system_at(factors), rows, start,
                float(2.0 * solution.cost), solution.nfev, solution.message)

@@ -21,6 +21,12 @@ floor (the thesis's 10, in the unit of the response)::
 
 The thesis writes Re H_meas + 10; a negative real part would make that denominator small or
 negative, so its magnitude is used (equal where the part is positive).
+
+Eq. C.1 weights each part by itself, which suits errors proportional to each part. Where
+measurement noise is proportional to |H| instead, the points at which Re or Im crosses zero
+dominate it; the alternative ``relative`` objective divides both parts by |H_meas| + 10::
+
+    f = sum_k |H_meas - H_model|^2 / (|H_meas| + 10)^2
 """
 
 import numpy as np
@@ -67,6 +73,17 @@ def objective_residuals(model: np.ndarray, measured: np.ndarray,
         (measured.real - model.real) / (np.abs(measured.real) + floor),
         (measured.imag - model.imag) / (np.abs(measured.imag) + floor),
     ])
+
+
+def relative_residuals(model: np.ndarray, measured: np.ndarray,
+                       floor: float = OBJECTIVE_FLOOR) -> np.ndarray:
+    """The ``relative`` objective as residuals: both parts divided by |H_meas| + floor."""
+    model, measured = np.asarray(model, complex), np.asarray(measured, complex)
+    difference = (measured - model) / (np.abs(measured) + floor)
+    return np.concatenate([difference.real, difference.imag])
+
+
+OBJECTIVES = {"c1": objective_residuals, "relative": relative_residuals}
 
 
 def objective(model: np.ndarray, measured: np.ndarray, floor: float = OBJECTIVE_FLOOR) -> float:
