@@ -196,7 +196,9 @@ def load_system(system: str | Path = "passenger_car", overrides: Sequence[str] =
     """Load a system file (built-in name or path), apply ``KEY=VALUE`` overrides, validate.
 
     A file with a top-level ``machine`` section is a freely castered wheel on a test machine
-    (:class:`~shimmy_drake.castered_parameters.CasteredWheelSystem`, Collins 1971); any other
+    (:class:`~shimmy_drake.castered_parameters.CasteredWheelSystem`, Collins 1971), one with
+    a top-level ``ring`` section an in-plane flexible ring tyre
+    (:class:`~shimmy_drake.ring_parameters.FlexibleRingSystem`, La Paglia et al.); any other
     is a front axle (:class:`System`, Maas 2009).
     """
     path = system_path(system)
@@ -216,9 +218,12 @@ def load_system(system: str | Path = "passenger_car", overrides: Sequence[str] =
 def schema_of_text(text: str) -> type:
     """The dataclass a system file's text is loaded into, by its top-level sections."""
     from shimmy_drake.castered_parameters import CasteredWheelSystem
+    from shimmy_drake.ring_parameters import FlexibleRingSystem
 
     top = {line.split(":", 1)[0].strip() for line in text.splitlines()
            if line and not line[0].isspace() and not line.startswith("#") and ":" in line}
+    if "ring" in top:
+        return FlexibleRingSystem
     return CasteredWheelSystem if "machine" in top else System
 
 

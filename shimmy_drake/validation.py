@@ -27,6 +27,8 @@ class Rule(enum.Enum):
     ORDER = "must be a whole number from 1 to 10"
     TEXT = "must be a non-empty text"
     SLIP_LAW = "must be one of: linear, fiala, magic_formula"
+    HARMONICS = "must be a whole number from 1 to 100"
+    SUPPORT = "must be one of: clamped, free"
 
     def holds(self, value: Any) -> bool:
         """Whether an already type-checked value satisfies the rule."""
@@ -34,8 +36,12 @@ class Rule(enum.Enum):
             return bool(value.strip())
         if self is Rule.SLIP_LAW:
             return value in ("linear", "fiala", "magic_formula")
+        if self is Rule.SUPPORT:
+            return value in ("clamped", "free")
         if self is Rule.ORDER:
             return 1 <= value <= 10
+        if self is Rule.HARMONICS:
+            return 1 <= value <= 100
         if not math.isfinite(value):
             return False
         return {
