@@ -90,7 +90,25 @@ def _parser() -> argparse.ArgumentParser:
     curves.add_argument("--json", action="store_true", help="print one JSON document")
     curves.add_argument("--out", default="shimmy-out", type=Path,
                         help="output folder (default: ./shimmy-out)")
+    _ring_parser(commands)
     return parser
+
+
+def _ring_parser(commands) -> None:
+    ring = commands.add_parser("ring", help="in-plane flexible ring tyre: Campbell diagram, "
+                                            "free and forced response (La Paglia et al.)")
+    _system_options(ring, speed=False)
+    ring.set_defaults(system="flexible_ring_pirelli")
+    ring.add_argument("--campbell", action="store_true",
+                      help="the Campbell diagram only (fig. 5); default: figs 5, 6 and 7")
+    ring.add_argument("--speeds", default="0:100:51", metavar="START:STOP:N",
+                      help="angular speeds of the Campbell diagram [rad/s] (default: 0:100:51)")
+    ring.add_argument("--harmonics", type=int, metavar="N",
+                      help="highest circumferential harmonic, n = 0..N (default: the system's)")
+    ring.add_argument("--json", action="store_true",
+                      help="with --campbell: print one JSON document")
+    ring.add_argument("--out", default="shimmy-out", type=Path,
+                      help="output folder (default: ./shimmy-out)")
 
 
 def _sweep_parsers(commands) -> None:
@@ -421,6 +439,44 @@ def _curves(args: argparse.Namespace) -> int:
     return _emit(args, curves.document, write)
 
 
+def _ring(args: argparse.Namespace) -> int:
+    from shimmy_drake.analysis.ring_modes import campbell
+    from shimmy_drake.ring_jobs import ring_figures, write_campbell
+    from shimmy_drake.ring_parameters import FlexibleRingSystem
+
+    system = load_system(args.system, args.overrides)
+    if not isinstance(system, FlexibleRingSystem):
+        raise ShimmyError(f"--system {args.system}: not a flexible ring system (a file with a "
+                          "ring section, e.g. flexible_ring_pirelli)")
+    if args.harmonics is not None:
+        system = with_values(system, {"harmonics": args.harmonics},
+                             source=f"--harmonics {args.harmonics}")
+    speeds = parse_range(args.speeds, "--speeds")
+    if speeds.min() < 0.0:
+        raise ShimmyError(f"--speeds '{args.speeds}': angular speeds must be zero or positive "
+                          "(rad/s)")
+    if args.json and not args.campbell:
+        raise ShimmyError("ring --json prints the Campbell diagram: add --campbell")
+    if not args.campbell:
+        return _emit(args, None, lambda: ring_figures(system, speeds, args.out,
+                                                      args.harmonics))
+    diagram = campbell(system, speeds, harmonics=args.harmonics)
+    return _emit(args, diagram.document, lambda: write_campbell(diagram, args.out))
+
+
+def _check_ring_only_in_ring(args: argparse.Namespace) -> None:
+    """A flexible ring file is for ``ring`` alone; the other commands need a wheel on a
+    suspension or a test machine."""
+    from shimmy_drake.parameters import schema_of_text, system_path
+    from shimmy_drake.ring_parameters import FlexibleRingSystem
+
+    if args.command == "ring" or getattr(args, "system", None) is None:
+        return
+    path = system_path(args.system)
+    if path.is_file() and schema_of_text(path.read_text()) is FlexibleRingSystem:
+        raise ShimmyError(f"--system {args.system}: a flexible ring tyre; use shimmy-drake ring")
+
+
 def _speeds(text: str) -> list[float]:
     try:
         speeds = [float(v) for v in text.split(",")]
@@ -433,9 +489,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``shimmy-drake`` console script."""
     args = _parser().parse_args(argv)
     try:
+        _check_ring_only_in_ring(args)
         commands = {"modes": _modes, "analyze": _analyze, "step": _step, "bode": _bode,
                     "map": _map, "sweep": _sweep, "simulate": _simulate,
-                    "curves": _curves}
+                    "curves": _curves, "ring": _ring}
         return commands[args.command](args)
     except ShimmyError as error:
         print(f"shimmy-drake: error: {error}", file=sys.stderr)

@@ -143,8 +143,9 @@ def campbell(system: FlexibleRingSystem, speeds: Sequence[float],
              orders: Sequence[int] = CAMPBELL_ORDERS, harmonics: int | None = None
              ) -> Campbell:
     """The Campbell diagram over ``speeds`` [rad/s]: one model, its Context's Omega set per
-    speed (no rebuild)."""
-    harmonics = harmonics or system.harmonics
+    speed (no rebuild). The harmonics do not couple, so any truncation N >= max(orders)
+    gives the same frequencies (tested); ``harmonics`` defaults to that smallest one."""
+    harmonics = harmonics or max(orders)
     if harmonics < max(orders):
         raise ShimmyError(f"harmonics N = {harmonics}: the Campbell diagram of n = "
                           f"{', '.join(map(str, orders))} needs N >= {max(orders)}")

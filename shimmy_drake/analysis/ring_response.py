@@ -86,11 +86,11 @@ def inertance(system: FlexibleRingSystem, frequency_hz, *, angular_speed: float,
         for name in ("axial_stiffness", "bending_stiffness"):
             rigid.get_mutable_numeric_parameter(0)[PARAMETERS.index(name)] = 0.0
         A = A + 1j * eta * (A - linearize_ring(ring, rigid)[0])
-    C = radial_output(ring, output_angle)
+    # C (i omega - A)^-1 B = sum_k (C v_k)(V^-1 B)_k / (i omega - lambda_k), A = V Lambda V^-1
+    poles, vectors = np.linalg.eig(A)
+    residues = (radial_output(ring, output_angle) @ vectors) * np.linalg.solve(vectors, B[:, 0])
     omega = 2.0 * np.pi * frequency_hz
-    identity = np.eye(A.shape[0])
-    values = np.array([-w**2 * C @ np.linalg.solve(1j * w * identity - A, B[:, 0])
-                       for w in omega])
+    values = -omega**2 * np.sum(residues / (1j * omega[:, None] - poles), axis=1)
     return Inertance(system.name, angular_speed, frequency_hz, values, input_angle,
                      output_angle, eta, ring.harmonics)
 
@@ -131,15 +131,20 @@ def free_response(system: FlexibleRingSystem, *, angular_speed: float, order: in
                   harmonics: int | None = None, samples: int = 181) -> FreeResponse:
     """The ring released at rest from the standing rest shape of harmonic ``order`` with
     radial amplitude ``amplitude`` [m], ``frames`` snapshots over ``periods`` periods of
-    that rest mode, simulated with Drake's Simulator at ``angular_speed`` [rad/s]."""
-    if not 1 <= order <= (harmonics or system.harmonics):
-        raise ShimmyError(f"free response: harmonic n = {order} must lie in 1..N")
+    that rest mode, simulated with Drake's Simulator at ``angular_speed`` [rad/s].
+
+    The harmonics do not couple, so the response stays in harmonic ``order`` and does not
+    depend on N >= n; ``harmonics`` defaults to n, which keeps the integration's fastest
+    (extensional) mode, and so its steps, as slow as the response allows."""
+    harmonics = harmonics or order
+    if not 1 <= order <= harmonics:
+        raise ShimmyError(f"free response: harmonic n = {order} must lie in 1..N = {harmonics}")
     ring, context = _ring_at(system, angular_speed, harmonics)
     shape, rest_hz = standing_shape(ring, context, order)
     half = shape.size
     context.SetContinuousState(np.concatenate([amplitude * shape, np.zeros(half)]))
     simulator = Simulator(ring, context)
-    simulator.get_mutable_integrator().set_target_accuracy(1e-8)
+    simulator.get_mutable_integrator().set_target_accuracy(1e-7)
     times = np.linspace(0.0, periods / rest_hz, frames)
     angles = np.linspace(0.0, 2.0 * np.pi, samples)
     radial = np.empty((frames, samples))

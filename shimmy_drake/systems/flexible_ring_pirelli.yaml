@@ -6,7 +6,7 @@
 # wheel, which the modal test clamps (sec. 3, fig. 2: "screwed to the supporting structure").
 name: Pirelli passenger tyre, in-plane flexible ring (La Paglia et al., table 1)
 angular_speed: 67.3              # Omega [rad/s], 80 km/h, the rotating case of sec. 4.1-4.2
-harmonics: 16                    # N, n = 0..N; the point response has converged (README)
+harmonics: 32                    # N, n = 0..N: the inertance at 100 deg within 0.05 % of N = 100
 
 ring:
   # a [m], chosen: 80 km/h = 22.22 m/s at 67.3 rad/s (sec. 4.1) is a rolling radius of
