@@ -32,6 +32,16 @@ def pirelli():
     return load_system(SYSTEM)
 
 
+def test_file_holds_table_1_and_the_fitted_pressure(pirelli):
+    ring, foundation = pirelli.ring, pirelli.foundation
+    assert (ring.mass_per_area, ring.axial_stiffness, ring.bending_stiffness) == \
+        (19.69, 2.52e7, 7.45)
+    assert (foundation.radial_stiffness, foundation.circumferential_stiffness) == \
+        (8.27e6, 6.56e5)
+    assert ring.loss_factor == 0.025 and pirelli.wheel.support == "clamped"
+    assert closed_form_hz(pirelli, 3)[0] == pytest.approx(125.0, abs=0.01)  # p0 fitted
+
+
 def closed_form_hz(system, n: int) -> np.ndarray:
     """Rest frequencies [Hz] of harmonic n of a ring (radius a, mass m = rho h per area,
     membrane K and bending D per width, pretension N0 = p0 a) on radial and circumferential
@@ -78,8 +88,6 @@ def test_rest_frequencies_equal_the_closed_form(pirelli):
         [closed_form_hz(system, 0)] + [np.repeat(closed_form_hz(system, n), 2)
                                        for n in range(1, N + 1)]))
     np.testing.assert_allclose(frequencies_hz(system), expected, rtol=1e-9)
-    # f_3 = 125 Hz (paper sec. 4.1), to which the file's pressure is fitted.
-    assert closed_form_hz(system, 3)[0] == pytest.approx(125.0, abs=0.01)
     # A free wheel changes n = 0 and n = 1 only.
     free = frequencies_hz(with_values(system, {"wheel.support": "free"}))
     for n in range(2, N + 1):

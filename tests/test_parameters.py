@@ -38,7 +38,8 @@ def edited(old: str, new: str) -> str:
 
 def test_builtin_systems_load_with_table_values():
     assert builtin_systems() == ["collins_18x5.5_3100lb", "collins_18x5.5_775lb",
-                                 "passenger_car", "passenger_car_tyre", "truck"]
+                                 "flexible_ring_pirelli", "passenger_car",
+                                 "passenger_car_tyre", "truck"]
     car, truck = load_system("passenger_car"), load_system("truck")
     assert car.axle.caster_deg == 6.46 and car.axle.yaw_stiffness == 1.91e4  # table 4.1
     assert car.tyre.cornering_stiffness == 6.7e4 and car.tyre.belt.mass == 7.64  # table 3.1
