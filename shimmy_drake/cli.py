@@ -18,11 +18,12 @@ from shimmy_drake.parameters import System, builtin_systems, load_system, with_v
 from shimmy_drake.tyres import all_tyre_names, tyre_names
 
 
-def _system_options(parser: argparse.ArgumentParser, *, speed: bool = True) -> None:
+def _system_options(parser: argparse.ArgumentParser, *, speed: bool = True,
+                    default: str = "passenger_car") -> None:
     parser.add_argument(
-        "--system", default="passenger_car",
+        "--system", default=default,
         help=f"built-in system ({', '.join(builtin_systems())}) or path to a YAML file "
-             "(default: passenger_car)",
+             f"(default: {default})",
     )
     parser.add_argument(
         "--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
@@ -81,8 +82,7 @@ def _parser() -> argparse.ArgumentParser:
     simulate.add_argument("--out", default="shimmy-out", type=Path,
                           help="output folder (default: ./shimmy-out)")
     curves = commands.add_parser("curves", help="steady-state tyre curves on a flat-bed rig")
-    _system_options(curves, speed=False)
-    curves.set_defaults(system="passenger_car_tyre")
+    _system_options(curves, speed=False, default="passenger_car_tyre")
     curves.add_argument("--law", default="fiala",
                         help="slip law: fiala, magic_formula or table (default: fiala)")
     curves.add_argument("--loads", default="200,400,600,800", metavar="KG[,KG...]",
@@ -99,8 +99,7 @@ def _parser() -> argparse.ArgumentParser:
 def _ring_parser(commands) -> None:
     ring = commands.add_parser("ring", help="in-plane flexible ring tyre: Campbell diagram, "
                                             "free and forced response (La Paglia et al.)")
-    _system_options(ring, speed=False)
-    ring.set_defaults(system="flexible_ring_pirelli")
+    _system_options(ring, speed=False, default="flexible_ring_pirelli")
     ring.add_argument("--campbell", action="store_true",
                       help="the Campbell diagram only (fig. 5); default: figs 5, 6 and 7")
     ring.add_argument("--speeds", default="0:100:51", metavar="START:STOP:N",
@@ -150,8 +149,7 @@ def _measurement_parsers(commands) -> None:
     fit = commands.add_parser("fit", help="fit tyre parameters to measured frequency "
                                           "responses (thesis appendix C)")
     for parser in (compare, fit):
-        _system_options(parser, speed=False)
-        parser.set_defaults(system="passenger_car_tyre")
+        _system_options(parser, speed=False, default="passenger_car_tyre")
         parser.add_argument("--measured", required=True, action="append", type=Path,
                             metavar="FILE", help="measurement CSV (see "
                             "shimmy_drake.measurements; may repeat for fit)")
@@ -183,8 +181,7 @@ def _rig_parsers(commands) -> None:
     step = commands.add_parser("step", help="tyre rig: step responses (thesis figs 3.1-3.4)")
     bode = commands.add_parser("bode", help="tyre rig: frequency responses (figs 3.6-3.11)")
     for parser in (step, bode):
-        _system_options(parser, speed=False)
-        parser.set_defaults(system="passenger_car_tyre")
+        _system_options(parser, speed=False, default="passenger_car_tyre")
         parser.add_argument("--tyre", action="append", choices=all_tyre_names(),
                             help="tyre model (may repeat; default: all; one with --json)")
         parser.add_argument("--input", required=True, choices=INPUTS, help="rig input")
