@@ -81,6 +81,19 @@ def test_analyze_writes_report_figures_and_tables(capsys, tmp_path):
     (["modes", "--tyre", "straight_tangent", "--speed", "0"], "'speed' = 0.0"),
     (["modes", "--tyre", "straight_tangent", "--system", "nowhere.yaml"], "nowhere.yaml"),
     (["analyze", "--speeds", "1:40"], "START:STOP:N"),
+    (["step", "--input", "yaw", "--json"], "exactly one --tyre"),
+    (["bode", "--input", "yaw", "--tyre", "rigid_ring", "--json"], "one --speed"),
+    (["bode", "--input", "yaw", "--speed", "-3"], "--speed -3: must be positive"),
+    (["step", "--input", "yaw", "--speed", "0"], "--speed 0: must be positive"),
+    (["bode", "--input", "yaw", "--frequency", "10:1:5"], "0 < START < STOP"),
+    (["map", "--tyre", "rigid_ring", "--x", "axle.caster_deg=-95:20:5",
+      "--y", "axle.yaw_stiffness=0:1:3"], "between -89 and 89"),
+    (["map", "--tyre", "rigid_ring", "--x", "axle.caster=-9:20:5",
+      "--y", "axle.yaw_stiffness=0:1:3"], "unknown key 'axle.caster'"),
+    (["map", "--tyre", "rigid_ring", "--x", "speed=1:20:5", "--y", "axle.yaw_stiffness=0:1:3",
+      "--speed", "3"], "speed is a map axis"),
+    (["sweep", "--param", "axle.mass=-1:20:5"], "must be a positive number"),
+    (["sweep", "--param", "axle.mass"], "KEY=START:STOP:N"),
 ])
 def test_errors_exit_non_zero_with_message(capsys, argv, words):
     code, out, err = run(capsys, *argv)
@@ -153,18 +166,6 @@ def test_step_and_bode_write_figures_and_tables(capsys, tmp_path):
     assert len(rows) == 1 + 2 * (3 + 1) * 5  # speeds x (models + exact delay) x frequencies
 
 
-@pytest.mark.parametrize(("argv", "words"), [
-    (["step", "--input", "yaw", "--json"], "exactly one --tyre"),
-    (["bode", "--input", "yaw", "--tyre", "rigid_ring", "--json"], "one --speed"),
-    (["bode", "--input", "yaw", "--speed", "-3"], "--speed -3: must be positive"),
-    (["step", "--input", "yaw", "--speed", "0"], "--speed 0: must be positive"),
-    (["bode", "--input", "yaw", "--frequency", "10:1:5"], "0 < START < STOP"),
-])
-def test_rig_errors(capsys, argv, words):
-    code, _, err = run(capsys, *argv)
-    assert code == 2 and words in err
-
-
 def test_map_json_follows_contract(capsys):
     code, out, err = run(capsys, "map", "--system", "passenger_car", "--tyre",
                          "straight_tangent", "--x", "axle.caster_deg=-20:20:21",
@@ -195,21 +196,6 @@ def test_map_and_sweep_write_files(capsys, tmp_path):
     assert document["param"] == {"key": "speed", "values": [5.0, 13.333333333333334,
                                                             21.666666666666668, 30.0]}
     assert len(document["modes"]) == 2 and len(document["modes"][0]["frequency_hz"]) == 4
-
-
-@pytest.mark.parametrize(("argv", "words"), [
-    (["map", "--tyre", "rigid_ring", "--x", "axle.caster_deg=-95:20:5",
-      "--y", "axle.yaw_stiffness=0:1:3"], "between -89 and 89"),
-    (["map", "--tyre", "rigid_ring", "--x", "axle.caster=-9:20:5",
-      "--y", "axle.yaw_stiffness=0:1:3"], "unknown key 'axle.caster'"),
-    (["map", "--tyre", "rigid_ring", "--x", "speed=1:20:5", "--y", "axle.yaw_stiffness=0:1:3",
-      "--speed", "3"], "speed is a map axis"),
-    (["sweep", "--param", "axle.mass=-1:20:5"], "must be a positive number"),
-    (["sweep", "--param", "axle.mass"], "KEY=START:STOP:N"),
-])
-def test_sweep_errors(capsys, argv, words):
-    code, _, err = run(capsys, *argv)
-    assert code == 2 and words in err
 
 
 def test_collins_map_json_follows_contract(capsys):
