@@ -6,7 +6,7 @@ system's linear ODE, same duration, same tolerance, same process.
 What is compared, for the truck's front axle with the straight tangent and the rigid ring
 tyre, from psi_a = 1 mrad over 2 s with 1001 output samples:
 
-- Drake: :func:`shimmy_drake.simulation.simulate` as a user calls it, that is the Simulator
+- Drake: :func:`shimmy_drake.nonlinear.simulation.simulate` as a user calls it: the Simulator
   (``runge_kutta3``) on the front-axle Diagram (MultibodyPlant, rim adapters, tyre
   LeafSystem), AdvanceTo each sample time, plus its fit of the oscillation.
 - scipy: ``solve_ivp(method="RK23")`` on dx/dt = A x, with A the state matrix (it equals the
@@ -36,7 +36,7 @@ from scipy.integrate import solve_ivp
 from timing import best_each
 
 from shimmy_drake import build_front_axle, load_system, state_matrix
-from shimmy_drake.simulation import simulate
+from shimmy_drake.nonlinear.simulation import simulate
 
 ACCURACY = 1e-6
 STEERING = 1e-3  # initial psi_a [rad]

@@ -22,8 +22,8 @@ from shimmy_drake.analysis.castered import (
     smiley_map,
 )
 from shimmy_drake.analysis.maps import stability_map
-from shimmy_drake.map_plots import plot_amplitude_ratio
-from shimmy_drake.output import save_figure
+from shimmy_drake.io.output import save_figure
+from shimmy_drake.plots.maps import plot_amplitude_ratio
 
 TRAIL = ("machine.trail", np.linspace(0.01, 0.6, 121))  # [m], 0.4-24 in.
 SPEED = ("speed", np.linspace(1.0, 60.0, 121))  # [m/s]

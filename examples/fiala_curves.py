@@ -10,8 +10,8 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 
 from shimmy_drake import load_system
-from shimmy_drake.curves import plot_curves, steady_curves
-from shimmy_drake.output import save_figure
+from shimmy_drake.analysis.curves import plot_curves, steady_curves
+from shimmy_drake.io.output import save_figure
 
 
 def main(out: Path) -> None:

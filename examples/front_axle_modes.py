@@ -11,8 +11,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from shimmy_drake import build_front_axle, critical_speeds, load_system, modes_at, speed_sweep
-from shimmy_drake.output import save_figure
-from shimmy_drake.plotting import plot_speed_sweep
+from shimmy_drake.io.output import save_figure
+from shimmy_drake.plots.modes import plot_speed_sweep
 
 
 def main(out: Path) -> None:

@@ -15,8 +15,8 @@ import numpy as np
 
 from shimmy_drake import build_front_axle, load_system, with_values
 from shimmy_drake.analysis.maps import stability_map
-from shimmy_drake.map_plots import plot_max_real, plot_unstable_areas
-from shimmy_drake.output import save_figure
+from shimmy_drake.io.output import save_figure
+from shimmy_drake.plots.maps import plot_max_real, plot_unstable_areas
 from shimmy_drake.tyres import tyre_names
 
 CASTER = ("axle.caster_deg", np.linspace(-20.0, 20.0, 161))

@@ -11,7 +11,7 @@ import numpy as np
 
 from shimmy_drake import load_system
 from shimmy_drake.analysis.ring_modes import campbell
-from shimmy_drake.ring_jobs import write_campbell
+from shimmy_drake.commands.ring import write_campbell
 
 
 def main(out: Path) -> None:

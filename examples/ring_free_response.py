@@ -10,7 +10,7 @@ from pathlib import Path
 
 from shimmy_drake import load_system
 from shimmy_drake.analysis.ring_response import free_response
-from shimmy_drake.ring_jobs import FREE_AMPLITUDE, paper_cases, write_free_response
+from shimmy_drake.commands.ring import FREE_AMPLITUDE, paper_cases, write_free_response
 
 
 def main(out: Path) -> None:

@@ -12,7 +12,7 @@ import numpy as np
 
 from shimmy_drake import load_system
 from shimmy_drake.analysis.ring_response import inertance
-from shimmy_drake.ring_jobs import INERTANCE_HZ, paper_cases, write_inertance
+from shimmy_drake.commands.ring import INERTANCE_HZ, paper_cases, write_inertance
 
 
 def main(out: Path) -> None:

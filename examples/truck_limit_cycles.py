@@ -15,9 +15,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from shimmy_drake import build_front_axle, load_system
-from shimmy_drake.analysis.limit_cycles import bifurcation
 from shimmy_drake.analysis.sweep import critical_speeds
-from shimmy_drake.output import save_figure
+from shimmy_drake.io.output import save_figure
+from shimmy_drake.nonlinear.limit_cycles import bifurcation
 
 SETTINGS = ["tyre.slip_law=fiala", "tyre.vertical_load=34814", "tyre.friction_coefficient=0.9",
             "axle.lateral_damping=500", "axle.yaw_damping=10"]

@@ -11,9 +11,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from shimmy_drake import load_system
-from shimmy_drake.output import save_figure
-from shimmy_drake.plotting import plot_output_over_speeds
-from shimmy_drake.rig_jobs import THESIS_BODE_SPEEDS, bode_responses, write_bode
+from shimmy_drake.commands.rig import THESIS_BODE_SPEEDS, bode_responses, write_bode
+from shimmy_drake.io.output import save_figure
+from shimmy_drake.plots.rig import plot_output_over_speeds
 from shimmy_drake.tyres import tyre_names
 
 

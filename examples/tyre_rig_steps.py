@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 
 from shimmy_drake import load_system
-from shimmy_drake.rig import INPUTS
-from shimmy_drake.rig_jobs import THESIS_STEP_SPEED, step_responses, write_steps
+from shimmy_drake.commands.rig import THESIS_STEP_SPEED, step_responses, write_steps
+from shimmy_drake.io.rig_inputs import INPUTS
 from shimmy_drake.tyres import tyre_names
 
 FIGURES = {"side_slip": "3.1", "yaw": "3.3", "turn_slip": "3.4"}

@@ -6,8 +6,8 @@ import dataclasses
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, LeafSystem
 
 from shimmy_drake.adapters import RimForceApplier, RimMotionSensor, SteeringMoments
-from shimmy_drake.castered_parameters import CasteredWheelSystem
-from shimmy_drake.derived import steered_body
+from shimmy_drake.parameters.castered import CasteredWheelSystem
+from shimmy_drake.parameters.derived import steered_body
 from shimmy_drake.plants.castered_wheel import add_castered_wheel
 from shimmy_drake.plants.front_axle import add_front_axle, kingpin_width
 from shimmy_drake.tyres import tyre_class
@@ -65,7 +65,7 @@ class FrontAxleModel:
 def build_front_axle(system, tyre: str = "straight_tangent") -> FrontAxleModel:
     """The plant of ``system`` with the tyre model named ``tyre``: the front axle of a
     :class:`~shimmy_drake.parameters.System`, the test machine of a
-    :class:`~shimmy_drake.castered_parameters.CasteredWheelSystem`."""
+    :class:`~shimmy_drake.parameters.castered.CasteredWheelSystem`."""
     tyre_type = tyre_class(tyre, system)
     builder = DiagramBuilder()
     if isinstance(system, CasteredWheelSystem):

@@ -23,21 +23,10 @@ import numpy as np
 from pydrake.systems.framework import BasicVector_, Diagram, DiagramBuilder, LeafSystem_
 from pydrake.systems.scalar_conversion import TemplateSystem
 
-from shimmy_drake.derived import steered_body
-from shimmy_drake.errors import ShimmyError
+from shimmy_drake.io.rig_inputs import check_input
 from shimmy_drake.parameters import System
+from shimmy_drake.parameters.derived import steered_body
 from shimmy_drake.tyres import tyre_class
-
-INPUTS = ("side_slip", "yaw", "turn_slip")
-# Units of one unit of each input, for labels and JSON.
-INPUT_UNITS = {"side_slip": "rad", "yaw": "rad", "turn_slip": "1/m"}
-
-
-def check_input(name: str) -> str:
-    """The rig input name, or an error that lists them."""
-    if name not in INPUTS:
-        raise ShimmyError(f"unknown rig input '{name}'; choose one of {', '.join(INPUTS)}")
-    return name
 
 
 def input_displacement(name: str, s, speed: float) -> tuple:

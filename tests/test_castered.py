@@ -17,9 +17,9 @@ from shimmy_drake.analysis.castered import (
 )
 from shimmy_drake.analysis.linearize import state_matrix
 from shimmy_drake.analysis.modes import modal_analysis
-from shimmy_drake.castered_parameters import string_constants
 from shimmy_drake.diagrams import build_front_axle
 from shimmy_drake.parameters import load_system, with_values
+from shimmy_drake.parameters.castered import string_constants
 
 LB, IN = 4.4482216152605, 0.0254  # N per lb, m per in
 

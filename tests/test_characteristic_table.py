@@ -11,15 +11,15 @@ from pydrake.symbolic import Variable
 from scipy.interpolate import CubicSpline
 
 from shimmy_drake import build_front_axle, load_system
+from shimmy_drake.analysis.curves import steady_curves
 from shimmy_drake.analysis.sweep import modes_at
-from shimmy_drake.curves import steady_curves
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.parameters import with_values
-from shimmy_drake.tyres.characteristic_table import (
+from shimmy_drake.io.characteristic_table import (
     GRAVITY,
     read_characteristic_table,
     table_path,
 )
+from shimmy_drake.parameters import with_values
 
 # A saturating force with a sharp knee at 2 deg: a natural cubic spline overshoots it.
 SLIP_DEG = np.array([-8.0, -4.0, -2.0, -1.0, 0.0, 1.0, 2.0, 4.0, 8.0])

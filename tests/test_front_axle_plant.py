@@ -6,9 +6,9 @@ import pytest
 from conftest import assert_same_spectrum, drake_state_matrix
 
 from shimmy_drake.analysis.linearize import state_matrix
-from shimmy_drake.derived import steered_body
 from shimmy_drake.diagrams import build_front_axle
 from shimmy_drake.parameters import load_system, with_values
+from shimmy_drake.parameters.derived import steered_body
 
 
 def test_steered_wheel_is_rim_plus_belt_as_table_3_1_lists():

@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 
 from shimmy_drake import load_system
+from shimmy_drake.analysis.comparison import model_responses
 from shimmy_drake.analysis.identification import FreeParameter, SumConstraint, fit_parameters
-from shimmy_drake.comparison import model_responses
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.measurements import FrequencyMeasurement, MeasuredResponse
+from shimmy_drake.io.measurements import FrequencyMeasurement, MeasuredResponse
 from shimmy_drake.parameters import value_of, with_values
 
 SYSTEM = load_system("passenger_car_tyre")

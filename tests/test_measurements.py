@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from conftest import assert_file_refused
 
-from shimmy_drake.measurements import (
+from shimmy_drake.io.measurements import (
     MeasuredResponse,
     StepMeasurement,
     read_frequency_measurement,

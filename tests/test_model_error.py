@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from shimmy_drake import load_system
+from shimmy_drake.analysis.comparison import compare, model_responses
 from shimmy_drake.analysis.model_error import (
     magnitude_error,
     objective,
@@ -17,8 +18,7 @@ from shimmy_drake.analysis.model_error import (
     step_error,
 )
 from shimmy_drake.analysis.rig_response import OUTPUTS, step_response
-from shimmy_drake.comparison import compare, model_responses
-from shimmy_drake.measurements import (
+from shimmy_drake.io.measurements import (
     FrequencyMeasurement,
     MeasuredResponse,
     StepMeasurement,

@@ -9,8 +9,8 @@ from shimmy_drake.analysis.linearize import state_matrix
 from shimmy_drake.analysis.state_space import StateMatrixGrid
 from shimmy_drake.diagrams import build_front_axle
 from shimmy_drake.errors import ShimmyError
+from shimmy_drake.nonlinear.simulation import simulate
 from shimmy_drake.parameters import load_system, with_values
-from shimmy_drake.simulation import simulate
 from shimmy_drake.tyres.slip_laws import SlipLaw
 
 FIALA = {"tyre.slip_law": "fiala", "tyre.vertical_load": 4000.0,
@@ -104,7 +104,7 @@ MF = {"tyre.slip_law": "magic_formula", "tyre.tir_file": "passenger_car_mf52",
 
 
 def shipped_law(load: float) -> SlipLaw:
-    from shimmy_drake.tyres.tir import read_tir, tir_path
+    from shimmy_drake.io.tir import read_tir, tir_path
 
     return SlipLaw("magic_formula", 1.0, load, read_tir(tir_path("passenger_car_mf52")))
 
@@ -135,7 +135,7 @@ def test_magic_formula_linearizes_to_the_linear_model(tyre):
 
 
 def test_tir_reader_names_the_file_and_the_missing_key(tmp_path):
-    from shimmy_drake.tyres.tir import DATA_DIR, read_tir
+    from shimmy_drake.io.tir import DATA_DIR, read_tir
 
     text = (DATA_DIR / "passenger_car_mf52.tir").read_text()
     broken = tmp_path / "broken.tir"
@@ -156,8 +156,8 @@ SUPERCRITICAL = {**FIALA, "axle.lateral_damping": 460.0, "axle.yaw_damping": 3.0
 
 
 def test_limit_cycle_is_independent_of_the_start_and_vanishes_towards_the_critical_speed():
-    from shimmy_drake.analysis.limit_cycles import limit_cycle
     from shimmy_drake.analysis.sweep import critical_speeds
+    from shimmy_drake.nonlinear.limit_cycles import limit_cycle
 
     model = build_front_axle(with_values(load_system("passenger_car"), SUPERCRITICAL))
     (critical,) = critical_speeds(model, np.linspace(5.0, 40.0, 36))

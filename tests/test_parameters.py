@@ -7,12 +7,6 @@ from pathlib import Path
 
 import pytest
 
-from shimmy_drake.derived import (
-    contact_cornering_stiffness,
-    relaxation_length,
-    total_lateral_stiffness,
-    total_yaw_stiffness,
-)
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.parameters import (
     SYSTEMS_DIR,
@@ -21,6 +15,12 @@ from shimmy_drake.parameters import (
     parameter_keys,
     value_of,
     with_values,
+)
+from shimmy_drake.parameters.derived import (
+    contact_cornering_stiffness,
+    relaxation_length,
+    total_lateral_stiffness,
+    total_yaw_stiffness,
 )
 
 PASSENGER = (SYSTEMS_DIR / "passenger_car.yaml").read_text()

@@ -11,8 +11,8 @@ from test_cli import run, schema
 from shimmy_drake.analysis.linearize import state_matrix
 from shimmy_drake.diagrams import build_front_axle
 from shimmy_drake.errors import ShimmyError
+from shimmy_drake.nonlinear.simulation import SteeringPulse, simulate
 from shimmy_drake.parameters import load_system
-from shimmy_drake.simulation import SteeringPulse, simulate
 
 
 @pytest.mark.parametrize(("system_name", "tyre"), [

@@ -13,7 +13,7 @@ table C.1 starting values (passenger_car_tyre_maurice) should recover table 3.1.
 - yaw_frequency_response.csv: pure yaw, F_y and M_z at the mounting point per rad, at 25, 59
   and 92 km/h (figs 3.7-3.9), 60 log-spaced frequencies from 1 to 80 Hz per speed;
 - side_slip_step.csv: a 1 deg side slip step at 5 cm/s (sec. 3.2), F_y and M_z over 2 m;
-- shimmy_drake/tyres/data/passenger_car_table.csv: F_y and M_z of the shipped Magic Formula
+- shimmy_drake/io/data/passenger_car_table.csv: F_y and M_z of the shipped Magic Formula
   file (passenger_car_mf52.tir, its own load-dependent K_y and trail) at Blundell's loads,
   200 to 800 kg, slip angles -10 to +10 deg, no noise.
 """
@@ -23,16 +23,16 @@ from pathlib import Path
 import numpy as np
 
 from shimmy_drake import load_system
+from shimmy_drake.analysis.curves import BLUNDELL_LOADS_KG, steady_curves
 from shimmy_drake.analysis.rig_response import OUTPUTS, RigLinearization, step_response
-from shimmy_drake.curves import BLUNDELL_LOADS_KG, steady_curves
-from shimmy_drake.measurements import (
+from shimmy_drake.io.measurements import (
     MeasuredResponse,
     StepMeasurement,
     write_frequency_measurement,
     write_step_measurement,
 )
-from shimmy_drake.output import write_text
-from shimmy_drake.tyres.tir import DATA_DIR
+from shimmy_drake.io.output import write_text
+from shimmy_drake.io.tir import DATA_DIR
 
 HERE = Path(__file__).parent
 NOISE = 0.02  # relative standard deviation of the noise, real and imaginary parts [-]

@@ -21,8 +21,8 @@ from numpy.polynomial import Polynomial
 from scipy.optimize import fsolve
 
 from shimmy_drake.analysis.maps import StabilityMap
-from shimmy_drake.castered_parameters import CasteredWheelSystem, string_constants
 from shimmy_drake.parameters import with_values
+from shimmy_drake.parameters.castered import CasteredWheelSystem, string_constants
 from shimmy_drake.tyres.pade import pade_coefficients
 
 

@@ -13,8 +13,8 @@ import math
 
 import numpy as np
 
-from shimmy_drake.derived import relaxation_length, steered_body
 from shimmy_drake.parameters import System
+from shimmy_drake.parameters.derived import relaxation_length, steered_body
 
 
 def _terms(system: System) -> tuple:

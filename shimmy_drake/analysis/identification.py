@@ -26,7 +26,7 @@ from scipy.optimize import least_squares
 from shimmy_drake.analysis.model_error import OBJECTIVE_FLOOR, OBJECTIVES
 from shimmy_drake.analysis.rig_response import OUTPUTS, RigLinearization
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.measurements import FrequencyMeasurement
+from shimmy_drake.io.measurements import FrequencyMeasurement
 from shimmy_drake.parameters import System, field_of, value_of, with_values
 from shimmy_drake.rig import mounting_parameters
 from shimmy_drake.tyres import tyre_class

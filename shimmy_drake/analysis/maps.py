@@ -17,7 +17,7 @@ import numpy as np
 from shimmy_drake.analysis.state_space import StateMatrixGrid, assemble
 from shimmy_drake.diagrams import FrontAxleModel
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.output import write_npz
+from shimmy_drake.io.output import write_npz
 
 # An eigenvalue with |Im| at most this fraction of its modulus counts as real.
 _REAL_FRACTION = 1e-9

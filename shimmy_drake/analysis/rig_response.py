@@ -11,8 +11,9 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import Linearize
 
+from shimmy_drake.io.rig_inputs import check_input
 from shimmy_drake.parameters import System
-from shimmy_drake.rig import build_rig, check_input, input_displacement, input_motion
+from shimmy_drake.rig import build_rig, input_displacement, input_motion
 from shimmy_drake.tyres import tyre_class
 from shimmy_drake.tyres.von_schlippe import string_transfer
 

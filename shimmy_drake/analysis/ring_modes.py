@@ -26,7 +26,7 @@ from pydrake.systems.framework import OutputPortSelection
 from pydrake.systems.primitives import Linearize
 
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.ring_parameters import FlexibleRingSystem
+from shimmy_drake.parameters.ring import FlexibleRingSystem
 from shimmy_drake.tyres.flexible_ring import FlexibleRingTyre
 
 # The harmonics of the paper's fig. 5.

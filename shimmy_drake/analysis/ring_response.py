@@ -26,7 +26,7 @@ from pydrake.systems.analysis import Simulator
 
 from shimmy_drake.analysis.ring_modes import linearize_ring
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.ring_parameters import FlexibleRingSystem
+from shimmy_drake.parameters.ring import FlexibleRingSystem
 from shimmy_drake.tyres.flexible_ring import PARAMETERS, FlexibleRingTyre, field_matrices
 
 # The paper's cleat test (sec. 4.2, fig. 7): radial impulse at 0 deg, response at 100 deg.

@@ -25,7 +25,7 @@ from pydrake.multibody.tree import (
 )
 from pydrake.systems.framework import Context, DiagramBuilder
 
-from shimmy_drake.castered_parameters import CasteredWheelSystem, Machine
+from shimmy_drake.parameters.castered import CasteredWheelSystem, Machine
 from shimmy_drake.plants.illustration import connect_scene_graph, register_illustration
 
 # Names of the plant's continuous state: the steering angle about the pivot and its rate.

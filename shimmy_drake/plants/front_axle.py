@@ -41,9 +41,9 @@ from pydrake.multibody.tree import (
 )
 from pydrake.systems.framework import Context, DiagramBuilder
 
-from shimmy_drake.derived import SteeredBody, steered_body
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.parameters import Axle
+from shimmy_drake.parameters.derived import SteeredBody, steered_body
 from shimmy_drake.plants.illustration import connect_scene_graph, register_illustration
 
 # Names of the plant's continuous state, in Drake's order [q; v].

@@ -23,7 +23,7 @@ CASTERED_TYRE_MODELS: dict[str, type] = {
 
 
 def _models_for(system) -> dict[str, type]:
-    from shimmy_drake.castered_parameters import CasteredWheelSystem
+    from shimmy_drake.parameters.castered import CasteredWheelSystem
 
     return CASTERED_TYRE_MODELS if isinstance(system, CasteredWheelSystem) else TYRE_MODELS
 

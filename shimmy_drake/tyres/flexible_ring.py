@@ -65,7 +65,7 @@ import numpy as np
 from pydrake.systems.framework import BasicVector_, LeafSystem_
 from pydrake.systems.scalar_conversion import TemplateSystem
 
-from shimmy_drake.ring_parameters import FlexibleRingSystem
+from shimmy_drake.parameters.ring import FlexibleRingSystem
 
 # Context parameters, in order (units in the docstring of ``ring_parameters``).
 PARAMETERS = (

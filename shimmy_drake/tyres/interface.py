@@ -20,9 +20,9 @@ import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector_, LeafSystem_, ValueProducer
 
-from shimmy_drake.derived import relaxation_length
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.parameters import System
+from shimmy_drake.parameters.derived import relaxation_length
 from shimmy_drake.tyres.slip_laws import SlipLaw
 
 RIM_MOTION = ("y_r", "psi_r", "gamma_r", "dy_r", "dpsi_r", "dgamma_r")
@@ -79,7 +79,7 @@ def string_parameter_values(system: System) -> list[float]:
     sigma = 1/c_v, a = h, C_Falpha = U_1 (h + 1/c_v) = k_1 (h + 1/c_v), t_p = U_2 / C_Falpha,
     R = 0 (the pivot is vertical: camber does not enter).
     """
-    from shimmy_drake.castered_parameters import CasteredWheelSystem, string_constants
+    from shimmy_drake.parameters.castered import CasteredWheelSystem, string_constants
 
     if isinstance(system, CasteredWheelSystem):
         k = string_constants(system)

@@ -4,8 +4,8 @@
 from pydrake.systems.framework import LeafSystem_
 from pydrake.systems.scalar_conversion import TemplateSystem
 
-from shimmy_drake.derived import contact_cornering_stiffness
 from shimmy_drake.parameters import System
+from shimmy_drake.parameters.derived import contact_cornering_stiffness
 from shimmy_drake.tyres.interface import TyreSystem
 from shimmy_drake.tyres.slip_laws import SlipLaw
 

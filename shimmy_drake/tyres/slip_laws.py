@@ -18,7 +18,7 @@ and F_y = mu F_z sign(a), M_z = 0 beyond. Written in t and |t| t, the laws diffe
 correctly at zero slip for AutoDiff (slope C and -t_p C: the small-slip slope is the
 cornering stiffness); the moment's lever is scaled so that its slope is the thesis's t_p.
 
-Table (Blundell's Interpolation method, :mod:`~shimmy_drake.tyres.characteristic_table`):
+Table (Blundell's Interpolation method, :mod:`~shimmy_drake.io.characteristic_table`):
 F_y and M_z interpolated in a measured table at the tyre's vertical load. The measurement
 is the whole characteristic, so it replaces C_Falpha and t_p: the linear analysis then uses
 the table's slopes at zero slip.
@@ -55,7 +55,7 @@ class SlipLaw:
     def from_tyre(cls, tyre) -> "SlipLaw":
         """The slip law of a system file's tyre section."""
         from shimmy_drake.errors import ShimmyError
-        from shimmy_drake.tyres.tir import read_tir, tir_path
+        from shimmy_drake.io.tir import read_tir, tir_path
 
         kind = getattr(tyre, "slip_law", "linear")
         if kind != "linear" and tyre.vertical_load is None:
@@ -66,7 +66,7 @@ class SlipLaw:
                 raise ShimmyError("tyre.slip_law = magic_formula needs tyre.tir_file")
             coefficients = read_tir(tir_path(tyre.tir_file))
         if kind == "table":
-            from shimmy_drake.tyres.characteristic_table import (
+            from shimmy_drake.io.characteristic_table import (
                 read_characteristic_table,
                 table_path,
             )

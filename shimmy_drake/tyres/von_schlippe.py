@@ -5,8 +5,8 @@ import numpy as np
 from pydrake.systems.framework import LeafSystem_
 from pydrake.systems.scalar_conversion import TemplateSystem
 
-from shimmy_drake.derived import relaxation_length
 from shimmy_drake.parameters import System
+from shimmy_drake.parameters.derived import relaxation_length
 from shimmy_drake.tyres.interface import (
     STRING_PARAMETERS,
     TyreSystem,

@@ -2,6 +2,7 @@
 speed, the suspension modes and critical speeds over a speed range, and a caster x yaw
 stiffness stability map, written as a Markdown report with PNG figures and CSV tables."""
 
+import argparse
 import dataclasses
 from collections.abc import Sequence
 from pathlib import Path
@@ -13,12 +14,20 @@ from shimmy_drake.analysis.maps import StabilityMap, stability_map
 from shimmy_drake.analysis.modes import ModalAnalysis
 from shimmy_drake.analysis.sweep import CriticalSpeed, critical_speeds, modes_at, speed_sweep
 from shimmy_drake.analysis.tracking import ModeTracks
+from shimmy_drake.commands.common import (
+    Command,
+    load,
+    parse_range,
+    system_options,
+    tyre_option,
+)
 from shimmy_drake.diagrams import build_front_axle
-from shimmy_drake.map_plots import plot_max_real, plot_unstable_areas
-from shimmy_drake.output import save_figure, write_csv, write_text
-from shimmy_drake.parameters import System
-from shimmy_drake.plotting import plot_eigenvalues, plot_speed_sweep
-from shimmy_drake.tyres import tyre_label
+from shimmy_drake.errors import ShimmyError
+from shimmy_drake.io.output import save_figure, write_csv, write_text
+from shimmy_drake.parameters import CasteredWheelSystem, System
+from shimmy_drake.plots.maps import plot_max_real, plot_unstable_areas
+from shimmy_drake.plots.modes import plot_eigenvalues, plot_speed_sweep
+from shimmy_drake.tyres import tyre_label, tyre_names
 
 # Default speed range of the sweep [m/s] (issue 2: 1-40 m/s).
 DEFAULT_SPEEDS = np.linspace(1.0, 40.0, 79)
@@ -138,3 +147,28 @@ def _report(system: System, results: dict[str, TyreResult], speeds: Sequence[flo
     lines += ["", "Tables: `modes.csv` (nominal speed), `speed_sweep.csv` (tracked suspension "
               "modes).", ""]
     return "\n".join(lines)
+
+
+def arguments(parser: argparse.ArgumentParser) -> None:
+    system_options(parser, speed=False)
+    tyre_option(parser, many=True)
+    parser.add_argument("--speeds", default="1:40:79", metavar="START:STOP:N",
+                        help="speed range of the sweep [m/s] (default: 1:40:79)")
+    parser.add_argument("--out", default="shimmy-out", type=Path,
+                        help="output folder (default: ./shimmy-out)")
+
+
+def run(args: argparse.Namespace) -> int:
+    system = load(args)
+    speeds = parse_range(args.speeds, "--speeds")
+    if speeds.min() <= 0.0:
+        raise ShimmyError(f"--speeds '{args.speeds}': speeds must be positive (m/s)")
+    if isinstance(system, CasteredWheelSystem):
+        raise ShimmyError(f"{args.system}: analyze is the front axle's job; for a castered "
+                          "wheel use modes, map or sweep")
+    for path in analyze(system, args.out, args.tyre or tyre_names(system), speeds):
+        print(path)
+    return 0
+
+
+COMMANDS = {"analyze": Command(arguments, run)}

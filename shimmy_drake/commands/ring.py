@@ -1,6 +1,7 @@
 """The ``shimmy-drake ring`` command: the flexible ring tyre's Campbell diagram, free response
 and transfer inertance (La Paglia et al. figs 5-7), as JSON or as PNG and CSV files."""
 
+import argparse
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -14,9 +15,11 @@ from shimmy_drake.analysis.ring_response import (
     free_response,
     inertance,
 )
-from shimmy_drake.output import save_figure, write_csv
-from shimmy_drake.ring_parameters import FlexibleRingSystem
-from shimmy_drake.ring_plots import plot_campbell, plot_free_response, plot_inertance
+from shimmy_drake.commands.common import Command, emit, output_options, parse_range, system_options
+from shimmy_drake.errors import ShimmyError
+from shimmy_drake.io.output import save_figure, write_csv
+from shimmy_drake.parameters.ring import FlexibleRingSystem
+from shimmy_drake.plots.ring import plot_campbell, plot_free_response, plot_inertance
 
 # Speeds of the Campbell diagram by default [rad/s]: rest to 100 rad/s (119 km/h at the
 # paper's 0.330 m rolling radius).
@@ -85,3 +88,42 @@ def ring_figures(system: FlexibleRingSystem, speeds: Sequence[float], out: Path,
     curves = [inertance(system, INERTANCE_HZ, angular_speed=speed)
               for speed in paper_cases(system)]
     return paths + write_inertance(curves, out)
+
+
+def arguments(parser: argparse.ArgumentParser) -> None:
+    system_options(parser, speed=False, default="flexible_ring_pirelli")
+    parser.add_argument("--campbell", action="store_true",
+                        help="the Campbell diagram only (fig. 5); default: figs 5, 6 and 7")
+    parser.add_argument("--speeds", default="0:100:51", metavar="START:STOP:N",
+                        help="angular speeds of the Campbell diagram [rad/s] "
+                             "(default: 0:100:51)")
+    parser.add_argument("--harmonics", type=int, metavar="N",
+                        help="highest circumferential harmonic, n = 0..N (default: the "
+                             "system's)")
+    output_options(parser, json_help="with --campbell: print one JSON document")
+
+
+def run(args: argparse.Namespace) -> int:
+    from shimmy_drake.parameters import load_system, with_values
+
+    system = load_system(args.system, args.overrides)
+    if not isinstance(system, FlexibleRingSystem):
+        raise ShimmyError(f"--system {args.system}: not a flexible ring system (a file with a "
+                          "ring section, e.g. flexible_ring_pirelli)")
+    if args.harmonics is not None:
+        system = with_values(system, {"harmonics": args.harmonics},
+                             source=f"--harmonics {args.harmonics}")
+    speeds = parse_range(args.speeds, "--speeds")
+    if speeds.min() < 0.0:
+        raise ShimmyError(f"--speeds '{args.speeds}': angular speeds must be zero or positive "
+                          "(rad/s)")
+    if args.json and not args.campbell:
+        raise ShimmyError("ring --json prints the Campbell diagram: add --campbell")
+    if not args.campbell:
+        return emit(args, None, lambda: ring_figures(system, speeds, args.out,
+                                                     args.harmonics))
+    diagram = campbell(system, speeds, harmonics=args.harmonics)
+    return emit(args, diagram.document, lambda: write_campbell(diagram, args.out))
+
+
+COMMANDS = {"ring": Command(arguments, run)}

@@ -1,6 +1,7 @@
 """The rig commands, ``shimmy-drake step`` and ``shimmy-drake bode``: responses of one or
 more tyre models, as JSON, or as PNG and CSV files."""
 
+import argparse
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -14,9 +15,21 @@ from shimmy_drake.analysis.rig_response import (
     frequency_response,
     step_response,
 )
-from shimmy_drake.output import save_figure, write_csv
+from shimmy_drake.commands.common import (
+    Command,
+    emit,
+    one_tyre_for_json,
+    output_options,
+    parse_range,
+    positive,
+    speeds,
+    system_options,
+    tyre_option,
+)
+from shimmy_drake.errors import ShimmyError
+from shimmy_drake.io.output import save_figure, write_csv
 from shimmy_drake.parameters import System
-from shimmy_drake.plotting import plot_bode, plot_step_responses
+from shimmy_drake.plots.rig import plot_bode, plot_step_responses
 
 # Thesis speeds of the frequency responses: 25, 59 and 92 km/h (figs 3.7-3.9) [m/s].
 THESIS_BODE_SPEEDS = (25 / 3.6, 59 / 3.6, 92 / 3.6)
@@ -92,3 +105,69 @@ def write_bode(by_speed: dict, system: System, out: Path) -> list[Path]:
         f"{key}_{part}" for key in OUTPUTS for part in ("magnitude", "phase_deg")]
     paths.append(write_csv(out / f"bode_{name}.csv", header, rows))
     return paths
+
+
+def _rig_arguments(parser: argparse.ArgumentParser) -> None:
+    from shimmy_drake.io.rig_inputs import INPUTS
+
+    system_options(parser, speed=False, default="passenger_car_tyre")
+    tyre_option(parser, many=True, what="default: all; one with --json")
+    parser.add_argument("--input", required=True, choices=INPUTS, help="rig input")
+    output_options(parser)
+
+
+def step_arguments(parser: argparse.ArgumentParser) -> None:
+    _rig_arguments(parser)
+    parser.add_argument("--speed", type=float, default=0.05,
+                        help="forward speed V [m/s] (default: 0.05, as the thesis)")
+    parser.add_argument("--amplitude", type=float, default=1.0,
+                        help="step size: deg for side_slip and yaw, deg/m for turn_slip "
+                             "(default: 1)")
+    parser.add_argument("--distance", type=float, default=2.0,
+                        help="travelled distance to simulate [m] (default: 2)")
+    parser.add_argument("--samples", type=int, default=2001,
+                        help="output points (default 2001)")
+
+
+def step_run(args: argparse.Namespace) -> int:
+    from shimmy_drake.parameters import load_system
+
+    system = load_system(args.system, args.overrides)
+    tyres = one_tyre_for_json(args)
+    speed = positive(args.speed, "--speed", "m/s")
+    distance = positive(args.distance, "--distance", "m")
+    if args.samples < 2:
+        raise ShimmyError(f"--samples {args.samples}: must be at least 2")
+    amplitude = np.radians(args.amplitude)  # rad, or 1/m from deg/m for turn slip
+    responses = step_responses(system, tyres, args.input, amplitude=amplitude, speed=speed,
+                               distance=distance, samples=args.samples)
+    return emit(args, lambda: step_document(responses[0]),
+                lambda: write_steps(responses, system, args.out))
+
+
+def bode_arguments(parser: argparse.ArgumentParser) -> None:
+    _rig_arguments(parser)
+    parser.add_argument("--speed", default="6.944,16.389,25.556", metavar="V[,V...]",
+                        help="forward speed(s) [m/s] (default: 25, 59 and 92 km/h)")
+    parser.add_argument("--frequency", default="0.1:100:300", metavar="START:STOP:N",
+                        help="frequency grid [Hz], log spaced (default: 0.1:100:300)")
+
+
+def bode_run(args: argparse.Namespace) -> int:
+    from shimmy_drake.parameters import load_system
+
+    system = load_system(args.system, args.overrides)
+    tyres = one_tyre_for_json(args)
+    chosen = speeds(args.speed)
+    grid = parse_range(args.frequency, "--frequency")
+    if grid[0] <= 0.0 or grid[-1] <= grid[0]:
+        raise ShimmyError(f"--frequency '{args.frequency}': need 0 < START < STOP (Hz)")
+    frequency_hz = np.geomspace(grid[0], grid[-1], len(grid))
+    if args.json and len(chosen) != 1:
+        raise ShimmyError("--json prints the response at one speed: give one --speed")
+    by_speed = {v: bode_responses(system, tyres, args.input, v, frequency_hz) for v in chosen}
+    return emit(args, lambda: bode_document(by_speed[chosen[0]][0][0]),
+                lambda: write_bode(by_speed, system, args.out))
+
+
+COMMANDS = {"step": Command(step_arguments, step_run), "bode": Command(bode_arguments, bode_run)}

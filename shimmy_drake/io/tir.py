@@ -62,7 +62,7 @@ DATA_DIR = Path(__file__).parent / "data"
 
 
 def shipped_file(name: str, suffix: str, key: str) -> Path:
-    """A path as given, or the file ``name`` + ``suffix`` shipped in ``shimmy_drake/tyres/data``
+    """A path as given, or the file ``name`` + ``suffix`` shipped in ``shimmy_drake/io/data``
     (``key`` names the system-file key in the error)."""
     path = Path(name)
     if path.is_file():
@@ -74,5 +74,5 @@ def shipped_file(name: str, suffix: str, key: str) -> Path:
 
 
 def tir_path(name: str) -> Path:
-    """A ``.tir`` path as given, or a file shipped in ``shimmy_drake/tyres/data``."""
+    """A ``.tir`` path as given, or a file shipped in ``shimmy_drake/io/data``."""
     return shipped_file(name, ".tir", "tyre.tir_file")

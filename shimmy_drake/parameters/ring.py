@@ -13,8 +13,8 @@ A file with a top-level ``ring`` section is loaded into :class:`FlexibleRingSyst
 
 import dataclasses
 
-from shimmy_drake.parameters import param, section
-from shimmy_drake.validation import Rule
+from shimmy_drake.parameters.fields import param, section
+from shimmy_drake.parameters.validation import Rule
 
 
 @dataclasses.dataclass

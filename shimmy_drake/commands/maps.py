@@ -1,19 +1,31 @@
 """The sweep commands, ``shimmy-drake map`` and ``shimmy-drake sweep``: stability maps and
 mode tracking over parameter keys, as JSON, or as NPZ, CSV and PNG files."""
 
+import argparse
+import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 import numpy as np
 
 from shimmy_drake.analysis.maps import StabilityMap, stability_map
-from shimmy_drake.castered_parameters import CasteredWheelSystem
+from shimmy_drake.commands.common import (
+    Command,
+    check_smiley,
+    emit,
+    load,
+    one_tyre_for_json,
+    output_options,
+    speeds,
+    system_options,
+    tyre_option,
+)
 from shimmy_drake.diagrams import build_front_axle
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.map_plots import plot_amplitude_ratio, plot_max_real
-from shimmy_drake.output import save_figure, write_csv, write_npz
-from shimmy_drake.parameters import System, field_of, with_values
-from shimmy_drake.progress import Progress
+from shimmy_drake.io.output import save_figure, write_csv, write_npz
+from shimmy_drake.io.progress import Progress
+from shimmy_drake.parameters import CasteredWheelSystem, System, field_of, with_values
+from shimmy_drake.plots.maps import plot_amplitude_ratio, plot_max_real
 
 
 def parse_axis(text: str, option: str, system: System) -> tuple[str, np.ndarray]:
@@ -95,7 +107,7 @@ def sweep_document(system: System, tyre: str, key: str, tracks, speed: float) ->
 
 def write_sweep(tracks: dict, key: str, system: System, speed: float, out: Path) -> list[Path]:
     """sweep_<key>.csv and sweep_<key>.png."""
-    from shimmy_drake.map_plots import plot_mode_tracks
+    from shimmy_drake.plots.maps import plot_mode_tracks
 
     out = Path(out)
     rows = [[tyre, t.values[i], j + 1, t.frequency_hz[i, j], t.damping_ratio[i, j],
@@ -110,3 +122,62 @@ def write_sweep(tracks: dict, key: str, system: System, speed: float, out: Path)
     paths.append(save_figure(figure, out / f"{stem}.png"))
     plt.close(figure)
     return paths
+
+
+def map_arguments(parser: argparse.ArgumentParser) -> None:
+    system_options(parser, speed=False)
+    tyre_option(parser, many=False)
+    parser.add_argument("--x", required=True, metavar="KEY=START:STOP:N",
+                        help="horizontal axis: a parameter key or speed")
+    parser.add_argument("--y", required=True, metavar="KEY=START:STOP:N",
+                        help="vertical axis: a parameter key or speed")
+    parser.add_argument("--speed", metavar="V[,V...]",
+                        help="forward speed(s) [m/s] (default: the system's)")
+    output_options(parser)
+    parser.add_argument("--delay", choices=("pade", "smiley"), default="pade",
+                        help="castered stretched string: Pade model (default) or Smiley")
+    parser.add_argument("--resume", action="store_true",
+                        help="continue an interrupted map from its partial file in --out")
+
+
+def map_run(args: argparse.Namespace) -> int:
+    from shimmy_drake.parameters import load_system
+
+    system = load_system(args.system, args.overrides)
+    x, y = parse_axis(args.x, "--x", system), parse_axis(args.y, "--y", system)
+    chosen = None if args.speed is None else speeds(args.speed)
+    if args.delay == "smiley":
+        from shimmy_drake.analysis.castered import smiley_map
+
+        check_smiley(args, system)
+        if chosen is not None:
+            raise ShimmyError("--delay smiley maps at one speed: make speed an axis, or --set")
+        result, discarded = smiley_map(system, x, y)
+        print(f"Smiley: discarded the truncated series' false positive root (B4 < 0) at "
+              f"{discarded} of {result.max_real.size} grid points", file=sys.stderr)
+    else:
+        result = run_map(system, args.tyre, x, y, chosen,
+                         out=None if args.json else args.out, resume=args.resume)
+    return emit(args, result.document, lambda: write_map(result, system, args.out))
+
+
+def sweep_arguments(parser: argparse.ArgumentParser) -> None:
+    system_options(parser, speed=False)
+    tyre_option(parser, many=True, what="default: all; one with --json")
+    parser.add_argument("--param", required=True, metavar="KEY=START:STOP:N",
+                        help="the swept parameter key, or speed")
+    parser.add_argument("--speed", type=float, help="forward speed V [m/s] (default: system's)")
+    output_options(parser)
+
+
+def sweep_run(args: argparse.Namespace) -> int:
+    system = load(args)
+    axis = parse_axis(args.param, "--param", system)
+    tyres = one_tyre_for_json(args, system)
+    tracks = run_sweep(system, tyres, axis, system.speed)
+    return emit(args, lambda: sweep_document(system, tyres[0], axis[0], tracks[tyres[0]],
+                                             system.speed),
+                lambda: write_sweep(tracks, axis[0], system, system.speed, args.out))
+
+
+COMMANDS = {"map": Command(map_arguments, map_run), "sweep": Command(sweep_arguments, sweep_run)}

@@ -9,8 +9,8 @@ follow from them (eq. 21-24). SI units; the files give Collins's table 1 values 
 
 import dataclasses
 
-from shimmy_drake.parameters import param, section
-from shimmy_drake.validation import Rule
+from shimmy_drake.parameters.fields import param, section
+from shimmy_drake.parameters.validation import Rule
 
 
 @dataclasses.dataclass

@@ -6,7 +6,7 @@ import numpy as np
 
 from shimmy_drake.analysis.ring_modes import Campbell
 from shimmy_drake.analysis.ring_response import FreeResponse, Inertance
-from shimmy_drake.plotting import _colours
+from shimmy_drake.plots.style import colours
 
 
 def plot_campbell(diagram: Campbell) -> plt.Figure:
@@ -14,7 +14,7 @@ def plot_campbell(diagram: Campbell) -> plt.Figure:
     paper's fig. 5 (a), (b): fixed frame solid, rotating frame dashed."""
     figure, axes = plt.subplots(1, 2, figsize=(13, 5), sharex=True)
     forward_rotating, backward_rotating = diagram.rotating_frame()
-    for i, (n, colour) in enumerate(zip(diagram.orders, _colours(), strict=False)):
+    for i, (n, colour) in enumerate(zip(diagram.orders, colours(), strict=False)):
         axis = axes[0 if n <= 2 else 1]
         speeds = diagram.speeds_rad_s
         axis.plot(speeds, diagram.forward_hz[i], "-", color=colour,
@@ -65,7 +65,7 @@ def plot_free_response(responses: list[FreeResponse], magnify: float) -> plt.Fig
 def plot_inertance(curves: list[Inertance]) -> plt.Figure:
     """Magnitude and phase of the transfer inertance, one line per speed (paper fig. 7b)."""
     figure, (top, bottom) = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
-    for curve, colour in zip(curves, _colours(), strict=False):
+    for curve, colour in zip(curves, colours(), strict=False):
         label = f"Omega = {curve.angular_speed:g} rad/s"
         top.semilogy(curve.frequency_hz, curve.magnitude(), color=colour, label=label)
         bottom.plot(curve.frequency_hz, curve.phase_deg(), color=colour, label=label)

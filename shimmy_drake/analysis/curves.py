@@ -12,12 +12,11 @@ names another).
 
 import dataclasses
 
-import matplotlib.pyplot as plt
 import numpy as np
 
 from shimmy_drake.errors import ShimmyError
+from shimmy_drake.io.characteristic_table import GRAVITY
 from shimmy_drake.parameters import System
-from shimmy_drake.tyres.characteristic_table import GRAVITY
 from shimmy_drake.tyres.slip_laws import SlipLaw
 
 # Vertical loads of Blundell's rig study [kg] (sec. 5.8) and the slip range [deg].
@@ -51,7 +50,7 @@ def steady_curves(system: System, law: str, loads_kg=BLUNDELL_LOADS_KG,
     force = np.empty((loads.size, slip.size))
     moment = np.empty_like(force)
     if law == "table":
-        from shimmy_drake.tyres.characteristic_table import read_characteristic_table, table_path
+        from shimmy_drake.io.characteristic_table import read_characteristic_table, table_path
 
         table = read_characteristic_table(table_path(tyre.table_file or "passenger_car_table"))
         for i, load in enumerate(loads):
@@ -60,7 +59,7 @@ def steady_curves(system: System, law: str, loads_kg=BLUNDELL_LOADS_KG,
         return TyreCurves(law, loads, np.degrees(slip), force, moment)
     coefficients = {}
     if law == "magic_formula":
-        from shimmy_drake.tyres.tir import read_tir, tir_path
+        from shimmy_drake.io.tir import read_tir, tir_path
 
         coefficients = read_tir(tir_path(tyre.tir_file or "passenger_car_mf52"))
     for i, load in enumerate(loads):
@@ -71,21 +70,3 @@ def steady_curves(system: System, law: str, loads_kg=BLUNDELL_LOADS_KG,
         force[i] = [rule.force(a, stiffness) for a in slip]
         moment[i] = [rule.moment(a, stiffness, trail) for a in slip]
     return TyreCurves(law, loads, np.degrees(slip), force, moment)
-
-
-def plot_curves(curves: TyreCurves, system_name: str) -> plt.Figure:
-    """F_y and M_z against slip angle, one line per vertical load."""
-    figure, (top, bottom) = plt.subplots(1, 2, figsize=(13, 5))
-    for i, load in enumerate(curves.loads_kg):
-        label = f"F_z = {load:g} kg"
-        top.plot(curves.slip_deg, curves.lateral_force[i], label=label)
-        bottom.plot(curves.slip_deg, curves.aligning_moment[i], label=label)
-    top.set_ylabel("lateral force F_y [N]")
-    bottom.set_ylabel("aligning moment M_z [N m]")
-    for axis in (top, bottom):
-        axis.set_xlabel("slip angle [deg]")
-        axis.grid(True, alpha=0.3)
-        axis.legend(fontsize="small")
-    figure.suptitle(f"{system_name}: {curves.law} tyre model, steady state on the rig")
-    figure.tight_layout()
-    return figure

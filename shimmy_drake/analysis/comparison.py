@@ -1,4 +1,4 @@
-"""``shimmy-drake compare``: tyre models against a measured step or frequency response, as the
+"""Tyre models against a measured step or frequency response, as the
 thesis's tables 3.2 (step error, eq. 3.1) and 3.4 (magnitude and phase errors, eq. 3.2),
 with the model responses plotted over the measurement.
 
@@ -10,9 +10,7 @@ frequency response at each measured speed and frequency, at the mounting point
 
 import dataclasses
 from collections.abc import Sequence
-from pathlib import Path
 
-import matplotlib.pyplot as plt
 import numpy as np
 
 from shimmy_drake.analysis.model_error import magnitude_error, phase_error, step_error
@@ -22,10 +20,8 @@ from shimmy_drake.analysis.rig_response import (
     RigLinearization,
     step_response,
 )
-from shimmy_drake.measurements import FrequencyMeasurement, StepMeasurement
-from shimmy_drake.output import save_figure, write_csv, write_text
+from shimmy_drake.io.measurements import FrequencyMeasurement, StepMeasurement
 from shimmy_drake.parameters import System
-from shimmy_drake.plotting import plot_bode, plot_step_responses
 from shimmy_drake.tyres import tyre_label
 
 PLOT_POINTS = 300  # frequencies of the model curves drawn over a measurement
@@ -119,25 +115,3 @@ def _compare_frequency(system: System, tyres: Sequence[str], measured: Frequency
                            ModelError(tyre, key, "phase_deg", data.speed,
                                       phase_error(row, values))]
     return Comparison(measured, errors, responses)
-
-
-def write_comparison(comparison: Comparison, system: System, out: Path) -> list[Path]:
-    """compare_<input>.csv (the errors), .md (the table) and the plots over the measurement."""
-    measured = comparison.measurement
-    stem = f"compare_{measured.input}"
-    paths = [write_csv(out / f"{stem}.csv", ["tyre", "output", "metric", "speed_m_s", "error"],
-                       [dataclasses.astuple(e) for e in comparison.errors])]
-    paths.append(write_text(out / f"{stem}.md", comparison.table() + "\n"))
-    if isinstance(measured, StepMeasurement):
-        figures = {f"{stem}_step.png": plot_step_responses(
-            list(comparison.responses.values()), system.name, measured=measured)}
-    else:
-        dense = {tyre: model_responses(system, tyre, measured, PLOT_POINTS)
-                 for tyre in comparison.responses}
-        figures = {f"{stem}_{m.speed * 3.6:.0f}kmh.png": plot_bode(
-            [dense[t][k] for t in dense], system.name, measured=m)
-            for k, m in enumerate(measured.responses)}
-    for name, figure in figures.items():
-        paths.append(save_figure(figure, out / name))
-        plt.close(figure)
-    return paths

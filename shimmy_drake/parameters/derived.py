@@ -5,7 +5,7 @@ All of them are computed here and only here, from a :class:`~shimmy_drake.parame
 
 import dataclasses
 
-from shimmy_drake.parameters import System
+from shimmy_drake.parameters.front_axle import System
 
 
 @dataclasses.dataclass(frozen=True)

@@ -2,7 +2,7 @@
 force F_y and aligning moment M_z read from a measured table over slip angle and vertical
 load, instead of a formula.
 
-The table is a CSV-with-units file (:mod:`shimmy_drake.measurements`), one row per
+The table is a CSV-with-units file (:mod:`shimmy_drake.io.measurements`), one row per
 measured point, signs as this package's (F_y = C_Falpha alpha and M_z = -t_p C_Falpha alpha
 at small slip)::
 
@@ -116,7 +116,7 @@ class CharacteristicTable:
 
 def read_characteristic_table(path: str | Path) -> CharacteristicTable:
     """A characteristic table file (module docstring); errors name line and column."""
-    from shimmy_drake.measurements import normalized_unit, read_unit_csv
+    from shimmy_drake.io.measurements import normalized_unit, read_unit_csv
 
     table = read_unit_csv(path)
     slip = np.radians(table.require("slip_angle", ("deg",)))
@@ -146,7 +146,7 @@ def read_characteristic_table(path: str | Path) -> CharacteristicTable:
 
 
 def table_path(name: str) -> Path:
-    """A table path as given, or a ``.csv`` shipped in ``shimmy_drake/tyres/data``."""
-    from shimmy_drake.tyres.tir import shipped_file
+    """A table path as given, or a ``.csv`` shipped in ``shimmy_drake/io/data``."""
+    from shimmy_drake.io.tir import shipped_file
 
     return shipped_file(name, ".csv", "tyre.table_file")

@@ -1,4 +1,5 @@
-"""Matplotlib figures, readable without the code: units on axes, tyre models in legends."""
+"""Figures of the tyre rig: step responses (thesis figs 3.1-3.4) and frequency responses
+(figs 3.6-3.11), with measurements drawn over the models."""
 
 import matplotlib
 
@@ -6,56 +7,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from shimmy_drake.analysis.modes import ModalAnalysis  # noqa: E402
-from shimmy_drake.analysis.tracking import ModeTracks  # noqa: E402
-from shimmy_drake.rig import INPUT_UNITS  # noqa: E402
+from shimmy_drake.io.rig_inputs import INPUT_UNITS  # noqa: E402
+from shimmy_drake.plots.style import colours  # noqa: E402
 from shimmy_drake.tyres import tyre_label  # noqa: E402
-
-_MODE_STYLES = ("-", "--")
-
-
-def plot_speed_sweep(tracks: dict[str, ModeTracks], system_name: str) -> plt.Figure:
-    """Frequency and damping ratio of both suspension modes against forward speed (fig. 5.4)."""
-    figure, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(8, 7))
-    for colour, (tyre, track) in zip(_colours(), tracks.items(), strict=False):
-        for j in range(track.num_modes):
-            label = f"{tyre_label(tyre)}, suspension mode {j + 1}"
-            style = dict(color=colour, linestyle=_MODE_STYLES[j % 2], label=label)
-            top.plot(track.values, track.frequency_hz[:, j], **style)
-            bottom.plot(track.values, track.damping_ratio[:, j], **style)
-    bottom.axhline(0.0, color="black", linewidth=0.8)
-    top.set_ylabel("frequency [Hz]")
-    bottom.set_ylabel("damping ratio [-]  (< 0: unstable)")
-    bottom.set_xlabel("forward speed V [m/s]")
-    top.set_title(f"{system_name}\nsuspension modes against forward speed")
-    top.legend(fontsize="small")
-    for axis in (top, bottom):
-        axis.grid(True, alpha=0.3)
-    return figure
-
-
-def plot_eigenvalues(
-    analyses: dict[str, ModalAnalysis], system_name: str, speed: float
-) -> plt.Figure:
-    """Eigenvalues in the complex plane: real part [1/s] against frequency [Hz]."""
-    figure, axis = plt.subplots(figsize=(8, 5))
-    for colour, (tyre, analysis) in zip(_colours(), analyses.items(), strict=False):
-        values = analysis.eigenvalues
-        axis.plot(values.real, values.imag / (2 * np.pi), "o", color=colour,
-                  label=f"{tyre_label(tyre)} ({'stable' if analysis.stable else 'unstable'})",
-                  markerfacecolor="none")
-    axis.axvline(0.0, color="black", linewidth=0.8)
-    axis.set_xlabel("real part [1/s]  (> 0: unstable)")
-    axis.set_ylabel("imaginary part / 2 pi [Hz]")
-    axis.set_title(f"{system_name}\neigenvalues at V = {speed:g} m/s")
-    axis.legend(fontsize="small")
-    axis.grid(True, alpha=0.3)
-    return figure
-
-
-def _colours() -> list[str]:
-    return plt.rcParams["axes.prop_cycle"].by_key()["color"]
-
 
 _RIG_INPUT_TEXT = {"side_slip": "side slip", "yaw": "yaw", "turn_slip": "turn slip"}
 _LOAD_LABELS = {"Fy": "lateral force F_y [N]", "Mx": "overturning moment M_x [N m]",
@@ -64,14 +18,14 @@ _LOAD_LABELS = {"Fy": "lateral force F_y [N]", "Mx": "overturning moment M_x [N 
 
 def plot_step_responses(responses: list, system_name: str, measured=None) -> plt.Figure:
     """F_y and M_z against travelled distance after a step (thesis figs 3.1, 3.3, 3.4),
-    with a :class:`~shimmy_drake.measurements.StepMeasurement` as dots when given."""
+    with a :class:`~shimmy_drake.io.measurements.StepMeasurement` as dots when given."""
     from shimmy_drake.analysis.rig_response import OUTPUTS
 
     first = responses[0]
     amount = (f"{np.degrees(first.amplitude):g} deg" if first.input != "turn_slip"
               else f"{first.amplitude:.4g} 1/m")
     figure, axes = plt.subplots(2, 1, sharex=True, figsize=(8, 7))
-    for colour, response in zip(_colours(), responses, strict=False):
+    for colour, response in zip(colours(), responses, strict=False):
         for axis, key in zip(axes, ("Fy", "Mz"), strict=True):
             axis.plot(response.distance, response.loads[OUTPUTS.index(key)], color=colour,
                       label=tyre_label(response.tyre))
@@ -92,7 +46,7 @@ def plot_step_responses(responses: list, system_name: str, measured=None) -> plt
 def plot_bode(responses: list, system_name: str, exact=None, measured=None) -> plt.Figure:
     """Magnitude and phase of F_y, M_z and M_x per unit input (thesis figs 3.6-3.11); the
     exact Von Schlippe delay, when given, dashed; a
-    :class:`~shimmy_drake.measurements.MeasuredResponse`, when given, as dots (its phase
+    :class:`~shimmy_drake.io.measurements.MeasuredResponse`, when given, as dots (its phase
     unwrapped from within 180 deg of the first model's)."""
     from shimmy_drake.analysis.rig_response import OUTPUTS
 
@@ -102,12 +56,12 @@ def plot_bode(responses: list, system_name: str, exact=None, measured=None) -> p
     curves = [(r, tyre_label(r.tyre), "-") for r in responses]
     if exact is not None:
         curves.append((exact, "von schlippe, exact delay", "--"))
-    colours = dict(zip([r.tyre for r in responses], _colours(), strict=False))
+    colour_of = dict(zip([r.tyre for r in responses], colours(), strict=False))
     for response, label, style in curves:
         magnitude, phase = response.magnitude(), response.phase_deg()
         for column, key in enumerate(("Fy", "Mz", "Mx")):
             row = OUTPUTS.index(key)
-            style_kw = dict(color=colours.get(response.tyre, "black"), linestyle=style,
+            style_kw = dict(color=colour_of.get(response.tyre, "black"), linestyle=style,
                             label=label)
             axes[0, column].loglog(response.frequency_hz, magnitude[row], **style_kw)
             axes[1, column].semilogx(response.frequency_hz, phase[row], **style_kw)
@@ -155,7 +109,7 @@ def plot_output_over_speeds(by_speed: dict, key: str, system_name: str) -> plt.F
     figure, axes = plt.subplots(2, len(speeds), sharex=True, figsize=(5 * len(speeds), 7),
                                 squeeze=False)
     for column, speed in enumerate(speeds):
-        for colour, response in zip(_colours(), by_speed[speed], strict=False):
+        for colour, response in zip(colours(), by_speed[speed], strict=False):
             style = dict(color=colour, label=tyre_label(response.tyre))
             axes[0, column].loglog(response.frequency_hz, response.magnitude()[row], **style)
             axes[1, column].semilogx(response.frequency_hz, response.phase_deg()[row], **style)
@@ -170,39 +124,5 @@ def plot_output_over_speeds(by_speed: dict, key: str, system_name: str) -> plt.F
     axes[0, 0].legend(fontsize="small")
     figure.suptitle(f"{system_name}: {_LOAD_LABELS[key].split(' [')[0]}, "
                     f"{_RIG_INPUT_TEXT[first.input]} input")
-    figure.tight_layout()
-    return figure
-
-
-def plot_transient(transient, system_name: str, tyre: str, speed: float) -> plt.Figure:
-    """Time histories of the plant's coordinates and the tyre force, and the y_a-psi_a
-    phase portrait (when the plant has a lateral coordinate)."""
-    lateral = "y_a" in transient.states
-    figure, axes = plt.subplots(1, 2 if lateral else 1, figsize=(14 if lateral else 8, 5),
-                                squeeze=False)
-    history = axes[0, 0]
-    history.plot(transient.time, transient.states["psi_a"], label="psi_a [rad]")
-    if lateral:
-        history.plot(transient.time, transient.states["y_a"] * 10.0, label="y_a x 10 [m]")
-        portrait = axes[0, 1]
-        portrait.plot(transient.states["y_a"], transient.states["psi_a"], linewidth=0.8)
-        portrait.set_xlabel("lateral displacement y_a [m]")
-        portrait.set_ylabel("steering angle psi_a [rad]")
-        portrait.set_title("phase portrait")
-        portrait.grid(True, alpha=0.3)
-    force = history.twinx()
-    force.plot(transient.time, transient.rim_force[0] / 1000.0, color="tab:red",
-               linewidth=0.7, alpha=0.6, label="tyre F_y [kN]")
-    force.set_ylabel("tyre lateral force on the rim F_y [kN]", color="tab:red")
-    history.set_xlabel("time [s]")
-    history.set_ylabel("axle coordinates")
-    history.grid(True, alpha=0.3)
-    lines = history.get_legend_handles_labels()[0] + force.get_legend_handles_labels()[0]
-    history.legend(lines, [line.get_label() for line in lines], fontsize="small")
-    fitted, linear = transient.fitted, transient.linear
-    note = "" if fitted is None else (
-        f"\nfitted {fitted.growth_rate:+.3f} 1/s at {fitted.frequency_hz:.2f} Hz; linear "
-        f"{linear.growth_rate:+.3f} 1/s at {linear.frequency_hz:.2f} Hz")
-    history.set_title(f"{system_name}\n{tyre_label(tyre)} tyre, V = {speed:g} m/s{note}")
     figure.tight_layout()
     return figure

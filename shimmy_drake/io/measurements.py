@@ -1,6 +1,6 @@
 """Measured tyre rig responses in CSV files: step responses (thesis sec. 3.2, Higuchi 1997)
 and frequency responses (sec. 3.3, Maurice 2000), and the CSV-with-units layout they share
-with the tyre characteristic tables (:mod:`shimmy_drake.tyres.characteristic_table`).
+with the tyre characteristic tables (:mod:`shimmy_drake.io.characteristic_table`).
 
 The layout: ``# key: value`` lines give the metadata, then one header line names every
 column with its unit in brackets, then one row of numbers per line::
@@ -32,8 +32,8 @@ from pathlib import Path
 import numpy as np
 
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.output import write_text
-from shimmy_drake.rig import INPUTS
+from shimmy_drake.io.output import write_text
+from shimmy_drake.io.rig_inputs import INPUTS
 
 LOADS = ("Fy", "Mx", "Mz")  # lateral force [N], overturning and aligning moment [N m]
 _HEADER = re.compile(r"^\s*([^\[\]]+?)\s*\[([^\[\]]*)\]\s*$")

@@ -9,13 +9,13 @@ from pydrake.geometry import Meshcat, MeshcatVisualizer, SceneGraph
 from pydrake.math import RigidTransform
 from pydrake.systems.framework import DiagramBuilder
 
-from shimmy_drake.castered_parameters import CasteredWheelSystem
-from shimmy_drake.derived import steered_body
 from shimmy_drake.diagrams import FrontAxleModel
-from shimmy_drake.output import write_text
+from shimmy_drake.io.output import write_text
+from shimmy_drake.nonlinear.simulation import Transient
+from shimmy_drake.parameters.castered import CasteredWheelSystem
+from shimmy_drake.parameters.derived import steered_body
 from shimmy_drake.plants.castered_wheel import add_castered_wheel
 from shimmy_drake.plants.front_axle import add_front_axle
-from shimmy_drake.simulation import Transient
 
 # Shimmy is a motion of milliradians and millimetres: the view magnifies it by default.
 DEFAULT_MAGNIFICATION = 20.0

@@ -1,23 +1,36 @@
-"""``shimmy-drake fit``: the options that define a fit, and its files (the fitted system file,
-the table C.1 of the result, before/after plots over the measurement)."""
+"""The measured-data commands, ``shimmy-drake compare`` (tyre models against a measured rig
+response: thesis tables 3.2 and 3.4, with the model responses plotted over the measurement)
+and ``shimmy-drake fit`` (the options that define a fit, and its files: the fitted system
+file, the table C.1 of the result, before/after plots over the measurement)."""
 
+import argparse
 import dataclasses
 from pathlib import Path
 
 import matplotlib.pyplot as plt
 from pydrake.common.yaml import yaml_dump_typed
 
+from shimmy_drake.analysis.comparison import PLOT_POINTS, Comparison, model_responses
 from shimmy_drake.analysis.identification import (
     DEFAULT_BOUNDS,
     Fit,
     FreeParameter,
     SumConstraint,
 )
-from shimmy_drake.comparison import PLOT_POINTS, model_responses
+from shimmy_drake.commands.common import (
+    Command,
+    emit,
+    output_options,
+    positive,
+    system_options,
+    tyre_option,
+)
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.measurements import FrequencyMeasurement
-from shimmy_drake.output import save_figure, write_csv, write_text
-from shimmy_drake.plotting import plot_bode
+from shimmy_drake.io.measurements import FrequencyMeasurement, StepMeasurement
+from shimmy_drake.io.output import save_figure, write_csv, write_text
+from shimmy_drake.parameters import System, load_system
+from shimmy_drake.plots.rig import plot_bode, plot_step_responses
+from shimmy_drake.tyres import tyre_names
 
 # Table C.1: the rigid ring parameters that appendix C optimizes (tied ones share a factor),
 # with their ranges [fraction of start]; the contact patch, C_Falpha, t_p, the turn slip
@@ -126,3 +139,92 @@ def write_fit(fit: Fit, measured: list[FrequencyMeasurement], out: Path) -> list
             paths.append(save_figure(figure, out / name))
             plt.close(figure)
     return paths
+def write_comparison(comparison: Comparison, system: System, out: Path) -> list[Path]:
+    """compare_<input>.csv (the errors), .md (the table) and the plots over the measurement."""
+    measured = comparison.measurement
+    stem = f"compare_{measured.input}"
+    paths = [write_csv(out / f"{stem}.csv", ["tyre", "output", "metric", "speed_m_s", "error"],
+                       [dataclasses.astuple(e) for e in comparison.errors])]
+    paths.append(write_text(out / f"{stem}.md", comparison.table() + "\n"))
+    if isinstance(measured, StepMeasurement):
+        figures = {f"{stem}_step.png": plot_step_responses(
+            list(comparison.responses.values()), system.name, measured=measured)}
+    else:
+        dense = {tyre: model_responses(system, tyre, measured, PLOT_POINTS)
+                 for tyre in comparison.responses}
+        figures = {f"{stem}_{m.speed * 3.6:.0f}kmh.png": plot_bode(
+            [dense[t][k] for t in dense], system.name, measured=m)
+            for k, m in enumerate(measured.responses)}
+    for name, figure in figures.items():
+        paths.append(save_figure(figure, out / name))
+        plt.close(figure)
+    return paths
+
+
+def _measured_arguments(parser: argparse.ArgumentParser) -> None:
+    system_options(parser, speed=False, default="passenger_car_tyre")
+    parser.add_argument("--measured", required=True, action="append", type=Path,
+                        metavar="FILE", help="measurement CSV (see "
+                        "shimmy_drake.io.measurements; may repeat for fit)")
+    output_options(parser)
+
+
+def compare_arguments(parser: argparse.ArgumentParser) -> None:
+    _measured_arguments(parser)
+    tyre_option(parser, many=True, what="default: all three")
+
+
+def compare_run(args: argparse.Namespace) -> int:
+    from shimmy_drake.analysis.comparison import compare
+    from shimmy_drake.io.measurements import read_measurement
+
+    system = load_system(args.system, args.overrides)
+    if len(args.measured) != 1:
+        raise ShimmyError("--measured: compare takes one measurement file")
+    tyres = args.tyre or tyre_names(system)
+    result = compare(system, tyres, read_measurement(args.measured[0]))
+    if not args.json:
+        print(result.table())
+    return emit(args, result.document, lambda: write_comparison(result, system, args.out))
+
+
+def fit_arguments(parser: argparse.ArgumentParser) -> None:
+    _measured_arguments(parser)
+    tyre_option(parser, many=False)
+    parser.add_argument("--preset", choices=sorted(PRESETS),
+                        help="table_c1: the free parameters, ranges and eq. C.2 constraints "
+                             "of thesis appendix C")
+    parser.add_argument("--free", action="append", default=[], metavar="KEY[,KEY][=LO:HI]",
+                        help="a fitted parameter (tied keys share a factor), bounds as "
+                             "fractions of the start (default 0.75:1.25); may repeat")
+    parser.add_argument("--keep-sum", action="append", default=[], metavar="KEY+KEY[=TOTAL]",
+                        help="equality constraint, e.g. rim.mass+tyre.belt.mass (eq. C.2); "
+                             "TOTAL defaults to the starting sum; may repeat")
+    parser.add_argument("--floor", type=float, default=10.0,
+                        help="absolute term of the objective eq. C.1 (default: 10, the "
+                             "thesis's)")
+    parser.add_argument("--objective", choices=("c1", "relative"), default="c1",
+                        help="c1: eq. C.1, each part relative to itself (default); relative: "
+                             "relative to |H|, robust to noise proportional to |H|")
+
+
+def fit_run(args: argparse.Namespace) -> int:
+    from shimmy_drake.analysis.identification import fit_parameters
+    from shimmy_drake.io.measurements import read_frequency_measurement
+
+    system = load_system(args.system, args.overrides)
+    measured = [read_frequency_measurement(path) for path in args.measured]
+    free, constraints = fit_options(args.preset, args.free, args.keep_sum)
+    result = fit_parameters(system, args.tyre, measured, free, constraints,
+                            floor=positive(args.floor, "--floor", "N/rad or N m/rad"),
+                            objective=args.objective)
+    if not args.json:
+        print(result.table())
+        print(f"objective ({args.objective}): {result.objective_start:.6g} -> "
+              f"{result.objective_fitted:.6g} ({result.evaluations} evaluations)")
+    return emit(args, lambda: fit_document(result), lambda: write_fit(result, measured,
+                                                                      args.out))
+
+
+COMMANDS = {"compare": Command(compare_arguments, compare_run),
+            "fit": Command(fit_arguments, fit_run)}

@@ -14,8 +14,8 @@ from collections.abc import Sequence
 import numpy as np
 
 from shimmy_drake.diagrams import FrontAxleModel
+from shimmy_drake.nonlinear.simulation import simulate
 from shimmy_drake.parameters import with_values
-from shimmy_drake.simulation import simulate
 
 
 @dataclasses.dataclass(frozen=True)

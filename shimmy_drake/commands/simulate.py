@@ -1,0 +1,127 @@
+"""The ``shimmy-drake simulate`` command: a transient of the front axle (or castered wheel),
+as JSON, or as a CSV table and PNG figures."""
+
+import argparse
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+
+from shimmy_drake.commands.common import (
+    Command,
+    emit,
+    load,
+    output_options,
+    positive,
+    system_options,
+    tyre_option,
+)
+from shimmy_drake.errors import ShimmyError
+from shimmy_drake.io.output import save_figure, write_csv
+from shimmy_drake.nonlinear.simulation import Transient
+from shimmy_drake.plots.modes import plot_transient
+
+
+def document(transient: Transient) -> dict:
+    """The contract JSON of ``simulate --json`` (rates in 1/s)."""
+    def oscillation(o):
+        return (None if o is None else {"growth_rate": o.growth_rate,
+                                        "frequency_hz": o.frequency_hz})
+
+    empty = {"growth_rate": None, "frequency_hz": None}
+    return {
+        "time": transient.time.tolist(),
+        "states": {name: values.tolist() for name, values in transient.states.items()},
+        "rim_force": {key: transient.rim_force[i].tolist()
+                      for i, key in enumerate(("Fy", "Mx", "Mz"))},
+        "fitted": oscillation(transient.fitted) or empty,
+        "linear": oscillation(transient.linear) or empty,
+    }
+
+
+def write(transient: Transient, system, tyre: str, out: Path) -> list[Path]:
+    """simulate.csv (time, states, rim force) and simulate.png."""
+    out = Path(out)
+    names = list(transient.states)
+    rows = [[t, *(transient.states[n][k] for n in names), *transient.rim_force[:, k]]
+            for k, t in enumerate(transient.time)]
+    paths = [write_csv(out / "simulate.csv",
+                       ["time_s", *names, "Fy_N", "Mx_Nm", "Mz_Nm"], rows)]
+    figure = plot_transient(transient, system.name, tyre, system.speed)
+    paths.append(save_figure(figure, out / "simulate.png"))
+    plt.close(figure)
+    return paths
+
+
+def arguments(parser: argparse.ArgumentParser) -> None:
+    system_options(parser)
+    tyre_option(parser, many=False)
+    parser.add_argument("--duration", type=float, default=2.0, help="[s] (default: 2)")
+    parser.add_argument("--initial", action="append", default=[], metavar="STATE=VALUE",
+                        help="initial state, e.g. psi_a=0.01 (may repeat; SI units)")
+    parser.add_argument("--pulse", metavar="MOMENT:START:STOP",
+                        help="steering moment pulse [N m] from START to STOP [s]")
+    parser.add_argument("--integrator", default="runge_kutta3",
+                        help="Drake integration scheme (default: runge_kutta3)")
+    parser.add_argument("--accuracy", type=float, default=1e-6,
+                        help="integrator target accuracy (default: 1e-6)")
+    parser.add_argument("--samples", type=int, default=1001, help="output points")
+    parser.add_argument("--html", type=Path, metavar="FILE",
+                        help="also write an animated 3D view (self-contained HTML, Meshcat)")
+    parser.add_argument("--magnify", type=float, default=20.0,
+                        help="magnification of the motion in the 3D view (default: 20)")
+    output_options(parser)
+
+
+def _initial_states(items: list[str]) -> dict[str, float]:
+    """``--initial STATE=VALUE`` options as a dict."""
+    initial = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        try:
+            initial[name.strip()] = float(value)
+        except ValueError as error:
+            raise ShimmyError(f"--initial '{item}': expected STATE=NUMBER, e.g. "
+                              "psi_a=0.01") from error
+        if not sep:
+            raise ShimmyError(f"--initial '{item}': expected STATE=NUMBER")
+    return initial
+
+
+def run(args: argparse.Namespace) -> int:
+    from pydrake.systems.analysis import GetIntegrationSchemes
+
+    from shimmy_drake.diagrams import build_front_axle
+    from shimmy_drake.nonlinear.simulation import SteeringPulse, simulate
+
+    system = load(args)
+    duration = positive(args.duration, "--duration", "s")
+    if args.integrator not in GetIntegrationSchemes():
+        raise ShimmyError(f"--integrator {args.integrator}: choose one of "
+                          f"{', '.join(GetIntegrationSchemes())}")
+    initial = _initial_states(args.initial)
+    pulse = None
+    if args.pulse:
+        try:
+            pulse = SteeringPulse(*(float(v) for v in args.pulse.split(":")))
+        except (TypeError, ValueError) as error:
+            raise ShimmyError(f"--pulse '{args.pulse}': expected MOMENT:START:STOP, "
+                              "e.g. 200:0:0.01") from error
+    model = build_front_axle(system, args.tyre)
+    transient = simulate(model, duration=duration, initial=initial, pulse=pulse,
+                         integrator=args.integrator, accuracy=args.accuracy,
+                         samples=max(args.samples, 2))
+
+    def files() -> list[Path]:
+        paths = write(transient, system, args.tyre, args.out)
+        if args.html is not None:
+            from shimmy_drake.plots.animation import write_animation
+
+            paths.append(write_animation(model, transient, args.html,
+                                         magnification=positive(args.magnify, "--magnify",
+                                                                "-")))
+        return paths
+
+    return emit(args, lambda: document(transient), files)
+
+
+COMMANDS = {"simulate": Command(arguments, run)}

@@ -1,0 +1,188 @@
+"""Loading system files: the registry of kinds, ``--set`` overrides, keys and validation.
+
+A system file is YAML loaded with Drake's ``yaml_load_typed`` into the dataclass of its kind
+(:data:`KINDS`: a front axle, a castered wheel on a test machine, a flexible ring tyre, told
+apart by their top-level sections); command-line overrides are layered on top with a second
+``yaml_load_typed`` call. The error for a bad value names the file, the key, the value and
+the rule. Derived quantities (eq. 2.41-2.44, wheel totals) are in
+:mod:`shimmy_drake.parameters.derived`.
+"""
+
+import dataclasses
+import typing
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+from typing import Any
+
+from pydrake.common.yaml import yaml_dump, yaml_load_typed
+
+from shimmy_drake.errors import ShimmyError
+from shimmy_drake.parameters.castered import CasteredWheelSystem
+from shimmy_drake.parameters.front_axle import System
+from shimmy_drake.parameters.ring import FlexibleRingSystem
+from shimmy_drake.parameters.validation import check_tree, check_value
+
+# The built-in system files: the top-level systems/ folder of the repository, reached from
+# the package through the symlink shimmy_drake/systems (package data in a wheel).
+SYSTEMS_DIR = Path(__file__).parents[1] / "systems"
+
+# Kinds of system file, by the top-level section that marks them; any other is a front axle.
+KINDS: dict[str, type] = {"ring": FlexibleRingSystem, "machine": CasteredWheelSystem}
+
+
+def builtin_systems() -> list[str]:
+    """Names accepted by ``--system`` besides a path: the files in ``systems/``."""
+    return sorted(p.stem for p in SYSTEMS_DIR.glob("*.yaml"))
+
+
+def system_path(system: str | Path) -> Path:
+    """The YAML file of a built-in system name, or the given path."""
+    if str(system) in builtin_systems():
+        return SYSTEMS_DIR / f"{system}.yaml"
+    path = Path(system)
+    if not path.is_file():
+        raise ShimmyError(
+            f"system '{system}': no such file, and not a built-in system "
+            f"({', '.join(builtin_systems())})"
+        )
+    return path
+
+
+def load_system(system: str | Path = "passenger_car", overrides: Sequence[str] = ()) -> Any:
+    """Load a system file (built-in name or path), apply ``KEY=VALUE`` overrides, validate.
+
+    A file with a top-level ``machine`` section is a freely castered wheel on a test machine
+    (:class:`~shimmy_drake.parameters.castered.CasteredWheelSystem`, Collins 1971), one with
+    a top-level ``ring`` section an in-plane flexible ring tyre
+    (:class:`~shimmy_drake.parameters.ring.FlexibleRingSystem`, La Paglia et al.); any other
+    is a front axle (:class:`System`, Maas 2009).
+    """
+    path = system_path(system)
+    source = str(path)
+    try:
+        text = path.read_text()
+    except OSError as error:
+        raise ShimmyError(f"{source}: cannot be read: {error}") from error
+    schema = schema_of_text(text)
+    check_tree(text, schema, source)
+    result = yaml_load_typed(schema=schema, data=text)
+    result = apply_overrides(result, overrides)
+    validate(result, source)
+    return result
+
+
+def schema_of_text(text: str) -> type:
+    """The dataclass a system file's text is loaded into, by its top-level sections."""
+    top = {line.split(":", 1)[0].strip() for line in text.splitlines()
+           if line and not line[0].isspace() and not line.startswith("#") and ":" in line}
+    return next((kind for section, kind in KINDS.items() if section in top), System)
+
+
+def apply_overrides(system: Any, overrides: Sequence[str]) -> Any:
+    """Layer ``KEY=VALUE`` strings (``axle.caster_deg=3.5``) on top of a system with a second
+    ``yaml_load_typed`` (Drake's pattern for command-line overrides)."""
+    for item in overrides:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise ShimmyError(f"--set '{item}': expected KEY=VALUE, e.g. axle.caster_deg=3.5")
+        key, source = key.strip(), f"--set {item}"
+        checked = check_value(key, value.strip(), field_of(key, source, type(system)), source)
+        system = yaml_load_typed(schema=type(system), data=yaml_dump(_nested(key, checked)),
+                                 defaults=system)
+    return system
+
+
+def _nested(key: str, value: Any) -> dict[str, Any]:
+    """``{"axle": {"caster_deg": value}}`` from ``"axle.caster_deg"``."""
+    *parents, leaf = key.split(".")
+    node: dict[str, Any] = {leaf: value}
+    for part in reversed(parents):
+        node = {part: node}
+    return node
+
+
+def with_values(system: Any, values: dict[str, Any], source: str = "<python>") -> Any:
+    """A copy of ``system`` with dotted keys set, each value checked against its rule.
+
+    Fast enough for sweeps (a ``dataclasses.replace`` per level); string values are read
+    as numbers, as from the command line.
+    """
+    for key, value in values.items():
+        checked = check_value(key, value, field_of(key, source, type(system)), source)
+        system = _replace(system, key.split("."), checked)
+    return system
+
+
+def _replace(node: Any, path: list[str], value: Any) -> Any:
+    head, *rest = path
+    new = value if not rest else _replace(getattr(node, head), rest, value)
+    return dataclasses.replace(node, **{head: new})
+
+
+def value_of(system: Any, key: str) -> Any:
+    """The value of a dotted key, e.g. ``value_of(system, "tyre.belt.mass")``."""
+    field_of(key, "<python>", type(system))
+    node: Any = system
+    for part in key.split("."):
+        node = getattr(node, part)
+    return node
+
+
+def field_of(key: str, source: str, schema: type = System) -> dataclasses.Field:
+    """The dataclass field of a dotted key; an error lists the keys when it is unknown."""
+    cls: Any = schema
+    parameter = None
+    for part in key.split("."):
+        fields = {f.name: f for f in dataclasses.fields(cls)} if cls else {}
+        if part not in fields:
+            raise ShimmyError(
+                f"{source}: unknown key '{key}'; known keys: "
+                f"{', '.join(parameter_keys(schema))}"
+            )
+        parameter = fields[part]
+        cls = _section_type(cls, part)
+    if cls is not None:
+        raise ShimmyError(f"{source}: key '{key}' is a section; name one of its keys")
+    return parameter
+
+
+def _section_type(cls: type, name: str) -> type | None:
+    hint = _hints(cls)[name]
+    return hint if dataclasses.is_dataclass(hint) else None
+
+
+def _hints(cls: type) -> dict[str, Any]:
+    return typing.get_type_hints(cls)
+
+
+def parameter_keys(cls: type = System, prefix: str = "") -> list[str]:
+    """Every dotted key of the schema, in file order."""
+    return list(_walk_keys(cls, prefix))
+
+
+def _walk_keys(cls: type, prefix: str) -> Iterator[str]:
+    for f in dataclasses.fields(cls):
+        nested = _section_type(cls, f.name)
+        if nested is None:
+            yield prefix + f.name
+        else:
+            yield from _walk_keys(nested, f"{prefix}{f.name}.")
+
+
+def validate(system: Any, source: str = "<python>") -> None:
+    """Check every value against its rule; the error names source, key, value and rule."""
+    for key in parameter_keys(type(system)):
+        check_value(key, value_of(system, key), field_of(key, source, type(system)), source)
+
+
+def axis_label(key: str) -> str:
+    """``"epsilon: axle.caster_deg [deg]"``: symbol, key and unit of a parameter of either
+    kind of system file, for plots."""
+    for schema in (System, CasteredWheelSystem):
+        try:
+            metadata = field_of(key, "<plot>", schema).metadata
+        except ShimmyError:
+            continue
+        symbol, unit = metadata.get("symbol", ""), metadata.get("unit", "")
+        return f"{symbol}: {key} [{unit}]" if symbol else key
+    return key
