@@ -10,8 +10,9 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 
 from shimmy_drake import load_system
-from shimmy_drake.analysis.curves import plot_curves, steady_curves
+from shimmy_drake.analysis.curves import steady_curves
 from shimmy_drake.io.output import save_figure
+from shimmy_drake.plots.curves import plot_curves
 
 
 def main(out: Path) -> None:

@@ -19,11 +19,12 @@ import numpy as np
 from pydrake.autodiffutils import AutoDiffXd
 
 from shimmy_drake import build_front_axle, load_system
-from shimmy_drake.analysis.curves import plot_curves, steady_curves
+from shimmy_drake.analysis.curves import steady_curves
 from shimmy_drake.analysis.sweep import modes_at
 from shimmy_drake.io.output import save_figure
 from shimmy_drake.nonlinear.simulation import simulate
 from shimmy_drake.parameters import with_values
+from shimmy_drake.plots.curves import plot_curves
 
 AXLE = ["axle.lateral_damping=460", "axle.yaw_damping=6.8"]  # k_ay, k_apsi, figs 4.10-4.11
 TABLE = ["tyre.slip_law=table", "tyre.table_file=passenger_car_table",

@@ -18,9 +18,9 @@ import sys
 from pathlib import Path
 
 from shimmy_drake import load_system
-from shimmy_drake.analysis.comparison import compare, write_comparison
+from shimmy_drake.analysis.comparison import compare
 from shimmy_drake.analysis.identification import fit_parameters
-from shimmy_drake.commands.measured import EQUATION_C2, TABLE_C1, write_fit
+from shimmy_drake.commands.measured import EQUATION_C2, TABLE_C1, write_comparison, write_fit
 from shimmy_drake.io.measurements import read_measurement
 from shimmy_drake.parameters import value_of
 
