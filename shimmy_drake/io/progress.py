@@ -8,11 +8,12 @@ _INTERVAL = 0.5
 
 
 class Progress:
-    """``label: done/total (percent), elapsed`` rewritten in place on stderr, at most every
-    half second, and once more when done."""
+    """``label: done/total (percent), elapsed, rate, time left`` rewritten in place on
+    stderr, at most every half second, and once more when done. ``done``: what a resumed job
+    had finished before (not counted in the rate)."""
 
-    def __init__(self, label: str, total: int, stream=None):
-        self.label, self.total, self.done = label, total, 0
+    def __init__(self, label: str, total: int, stream=None, done: int = 0):
+        self.label, self.total, self.done, self.initial = label, total, done, done
         self.stream = stream if stream is not None else sys.stderr
         self.start = self.last = time.perf_counter()
 
@@ -23,7 +24,11 @@ class Progress:
         if not finished and now - self.last < _INTERVAL:
             return
         self.last = now
+        elapsed = now - self.start
+        rate = (self.done - self.initial) / elapsed if elapsed > 0.0 else 0.0
+        left = f", {(self.total - self.done) / rate:.0f} s left" if rate > 0.0 else ""
         self.stream.write(f"\r{self.label}: {self.done}/{self.total} "
-                          f"({100.0 * self.done / self.total:.0f} %), {now - self.start:.1f} s"
+                          f"({100.0 * self.done / self.total:.0f} %), {elapsed:.1f} s, "
+                          f"{rate:.3g}/s" + ("" if finished else left)
                           + ("\n" if finished else ""))
         self.stream.flush()

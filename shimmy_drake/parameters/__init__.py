@@ -15,6 +15,7 @@ from shimmy_drake.parameters.loading import (
     builtin_systems,
     field_of,
     load_system,
+    load_system_text,
     parameter_keys,
     schema_of_text,
     system_path,
@@ -27,6 +28,6 @@ from shimmy_drake.parameters.ring import FlexibleRingSystem
 __all__ = [
     "SYSTEMS_DIR", "Axle", "Belt", "CasteredWheelSystem", "ContactPatch", "FlexibleRingSystem",
     "Rim", "System", "Tyre", "apply_overrides", "axis_label", "builtin_systems", "field_of",
-    "load_system", "parameter_keys", "schema_of_text", "system_path", "validate", "value_of",
-    "with_values",
+    "load_system", "load_system_text", "parameter_keys", "schema_of_text", "system_path",
+    "validate", "value_of", "with_values",
 ]

@@ -63,6 +63,12 @@ def load_system(system: str | Path = "passenger_car", overrides: Sequence[str] =
         text = path.read_text()
     except OSError as error:
         raise ShimmyError(f"{source}: cannot be read: {error}") from error
+    return load_system_text(text, source, overrides)
+
+
+def load_system_text(text: str, source: str, overrides: Sequence[str] = ()) -> Any:
+    """:func:`load_system` of a file's text (``source`` names it in errors): what a study
+    sends to its workers instead of a built system."""
     schema = schema_of_text(text)
     check_tree(text, schema, source)
     result = yaml_load_typed(schema=schema, data=text)

@@ -1,0 +1,146 @@
+"""The execution layer on ``dask.distributed``: a study's chunks run serially (a tiny job),
+on an embedded ``LocalCluster`` of this machine's cores (the default), or on an existing
+cluster by address (``--scheduler tcp://host:8786`` or ``DASK_SCHEDULER_ADDRESS``).
+
+Every chunk is one task ``run_block(spec, method, *arguments)``: plain data in, arrays
+out. The worker builds the diagram once per study (:func:`~.engines.engine`), the client
+writes each finished chunk to the store as it arrives, and at most a window of tasks is in
+flight, so memory stays bounded whatever the number of chunks. A worker that dies mid-task
+loses nothing: the scheduler reruns its tasks elsewhere, and a chunk is written only once it
+is complete. The same block gives bit-identical arrays wherever it runs (one BLAS thread per
+worker; the blocks do not depend on the executor).
+"""
+
+import contextlib
+import dataclasses
+import logging
+import os
+import uuid
+from collections.abc import Callable, Iterator
+
+from shimmy_drake.io.progress import Progress
+from shimmy_drake.studies.engines import EngineSpec, engine
+from shimmy_drake.studies.store import ChunkStore
+
+# Tasks in flight per worker: enough to keep every worker busy between two results.
+_WINDOW_PER_WORKER = 4
+# One BLAS thread per worker process: the workers are the parallelism.
+WORKER_ENVIRONMENT = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1",
+                      "MKL_NUM_THREADS": "1"}
+
+
+def run_block(spec: EngineSpec, method: str, *arguments):
+    """One task: ``method`` of the engine of ``spec`` on a block of points."""
+    return getattr(engine(spec), method)(*arguments)
+
+
+@dataclasses.dataclass(frozen=True)
+class Plan:
+    """A study cut into chunks: ``block(i)`` -> (method, arguments) of chunk ``i``, with
+    ``sizes[i]`` points."""
+
+    spec: EngineSpec
+    block: Callable[[int], tuple]
+    sizes: tuple[int, ...]
+    label: str
+
+
+@dataclasses.dataclass(frozen=True)
+class Executor:
+    """Where chunks run: ``None`` address and ``workers`` 1 is serial in this process."""
+
+    scheduler: str | None = None
+    workers: int | None = None
+
+    @classmethod
+    def serial(cls) -> "Executor":
+        """In this process, chunk after chunk."""
+        return cls(None, 1)
+
+    @classmethod
+    def choose(cls, scheduler: str | None, workers: int | None) -> "Executor":
+        """``--scheduler``, else ``DASK_SCHEDULER_ADDRESS``, else a local cluster of
+        ``workers`` (default: the cores of this machine)."""
+        return cls(scheduler or os.environ.get("DASK_SCHEDULER_ADDRESS") or None,
+                   workers or os.cpu_count() or 1)
+
+
+def execute(plan: Plan, store: ChunkStore, executor: Executor, *, client=None,
+            quiet: bool = False, on_chunk: Callable[[int], None] | None = None) -> None:
+    """Run the chunks of ``plan`` missing from ``store``; ``client``: an open Dask client to
+    use instead of the executor; ``on_chunk(i)`` after each chunk is written."""
+    todo = store.missing()
+    total = sum(plan.sizes)
+    progress = None if quiet else Progress(
+        plan.label, total, done=total - sum(plan.sizes[i] for i in todo))
+
+    def finished(index: int, arrays: dict) -> None:
+        store.write(index, arrays)
+        if progress is not None:
+            progress.advance(plan.sizes[index])
+        if on_chunk is not None:
+            on_chunk(index)
+
+    if not todo:
+        return
+    serial = client is None and executor.scheduler is None and (
+        executor.workers == 1 or len(todo) == 1)
+    if serial:
+        for index in todo:
+            finished(index, run_block(plan.spec, *plan.block(index)))
+        return
+    with _client(executor, client) as open_client:
+        _stream(open_client, plan, todo, finished)
+
+
+@contextlib.contextmanager
+def _client(executor: Executor, client) -> Iterator:
+    """The given client, a client of the scheduler at the address, or of a new
+    ``LocalCluster`` of worker processes (closed on exit)."""
+    if client is not None:
+        yield client
+        return
+    from dask.distributed import Client, LocalCluster
+
+    from shimmy_drake.errors import ShimmyError
+
+    if executor.scheduler is not None:
+        try:
+            remote = Client(executor.scheduler, timeout=10)
+        except OSError as error:
+            raise ShimmyError(f"--scheduler {executor.scheduler}: no Dask scheduler answers "
+                              f"there ({error})") from error
+        with remote:
+            yield remote
+        return
+    with LocalCluster(n_workers=executor.workers, threads_per_worker=1, processes=True,
+                      dashboard_address=None, env=WORKER_ENVIRONMENT,
+                      silence_logs=logging.ERROR) as cluster, Client(cluster) as local:
+        yield local
+
+
+def _stream(client, plan: Plan, todo: list[int], finished: Callable) -> None:
+    """Submit a window of chunks, write each as it completes, submit the next."""
+    from dask.distributed import as_completed
+
+    workers = max(1, len(client.scheduler_info().get("workers", {})))
+    pending = iter(todo)
+    keys = {}
+    token = uuid.uuid4().hex[:12]
+
+    def submit(index: int):
+        future = client.submit(run_block, plan.spec, *plan.block(index), pure=False,
+                               key=f"shimmy-study-{token}-{index}")
+        keys[future.key] = index
+        return future
+
+    window = [submit(i) for _, i in zip(range(_WINDOW_PER_WORKER * workers), pending,
+                                        strict=False)]
+    completed = as_completed(window)
+    for future in completed:
+        index = keys.pop(future.key)
+        finished(index, future.result())
+        future.release()
+        following = next(pending, None)
+        if following is not None:
+            completed.add(submit(following))

@@ -1,0 +1,299 @@
+"""Study files: what to compute over many parameter values, as typed dataclasses.
+
+A study file is YAML, loaded like the system files: the raw tree is checked first (unknown
+keys, missing keys, wrong types, values against their rule), each error naming the file,
+the key, the value and the rule; then Drake's ``yaml_load_typed`` fills :class:`Study`.
+It names the system (a built-in name or a path, relative to the study file), the tyre
+model, the speeds and fixed overrides, and exactly one kind of study::
+
+    system: passenger_car
+    tyre: straight_tangent
+    speeds: [10, 25]
+    set: {axle.yaw_stiffness: 1.0e4}
+    monte_carlo:
+      samples: 4000
+      seed: 1
+      parameters:
+        axle.caster_deg: {distribution: normal, mean: -8.0, std: 2.0}
+"""
+
+import dataclasses
+import math
+from pathlib import Path
+from typing import Any
+
+from pydrake.common.yaml import yaml_load, yaml_load_typed
+
+from shimmy_drake.errors import ShimmyError
+
+KINDS = ("monte_carlo", "sensitivity", "grid", "nonlinear_map")
+DISTRIBUTIONS = ("normal", "uniform", "lognormal", "truncated")
+
+
+@dataclasses.dataclass
+class Distribution:
+    """One random parameter. ``normal``: mean, std; ``uniform``: low, high; ``lognormal``:
+    mean and std of the value itself (its logarithm is normal); ``truncated``: a normal of
+    mean, std cut to [low, high]. Units: those of the parameter key."""
+
+    distribution: str = "normal"
+    mean: float | None = None
+    std: float | None = None
+    low: float | None = None
+    high: float | None = None
+
+
+@dataclasses.dataclass
+class Correlation:
+    """Correlation coefficient [-] of the normal scores of two parameters (Gaussian copula;
+    for two normal parameters it is their correlation)."""
+
+    keys: list[str] = dataclasses.field(default_factory=list)
+    coefficient: float = 0.0
+
+
+@dataclasses.dataclass
+class MonteCarlo:
+    """Random samples of the parameters -> probability of instability per speed."""
+
+    # Number of samples [-].
+    samples: int = 1000
+    # Seed of the random generator: the same seed gives bit-identical results.
+    seed: int = 0
+    parameters: dict[str, Distribution] = dataclasses.field(default_factory=dict)
+    correlations: list[Correlation] = dataclasses.field(default_factory=list)
+    # Samples per chunk of the result store (one task) [-].
+    chunk: int = 2000
+
+
+@dataclasses.dataclass
+class Sensitivity:
+    """Sobol indices of the least damping ratio (SALib's Saltelli sampling, independent
+    parameters)."""
+
+    # Base sample count N [-] (a power of 2); N (k + 2) evaluations for k parameters.
+    base_samples: int = 256
+    seed: int = 0
+    parameters: dict[str, Distribution] = dataclasses.field(default_factory=dict)
+    chunk: int = 2000
+
+
+@dataclasses.dataclass
+class Axis:
+    """``count`` evenly spaced values of ``key`` from ``start`` to ``stop`` (key units)."""
+
+    key: str = ""
+    start: float = math.nan
+    stop: float = math.nan
+    count: int = 0
+
+    def values(self):
+        import numpy as np
+
+        return np.linspace(self.start, self.stop, self.count)
+
+
+@dataclasses.dataclass
+class Grid:
+    """Linear eigenvalues over any number of axes (``speed`` may be one)."""
+
+    axes: list[Axis] = dataclasses.field(default_factory=list)
+    # Grid points per chunk (one task) [-].
+    chunk: int = 4096
+
+
+@dataclasses.dataclass
+class NonlinearMap:
+    """Steady response after a small and a large steering disturbance over two axes."""
+
+    x: Axis = dataclasses.field(default_factory=Axis)
+    y: Axis = dataclasses.field(default_factory=Axis)
+    # Initial steering angles psi_a [rad] of the two runs.
+    small: float = 0.01
+    large: float = 0.3
+    # Simulated time [s] and the last window [s] over which the steady peak is taken.
+    duration: float = 4.0
+    window: float = 0.5
+    # Integrator target accuracy [-].
+    accuracy: float = 1e-5
+    # A run has decayed when its steady peak is below this fraction of the small start.
+    decayed: float = 0.1
+    chunk: int = 2
+
+
+@dataclasses.dataclass
+class Study:
+    """A study file (see the module docstring)."""
+
+    system: str = "passenger_car"
+    tyre: str = "straight_tangent"
+    # Forward speeds V [m/s]; empty: the system's (or speed is an axis).
+    speeds: list[float] = dataclasses.field(default_factory=list)
+    # Fixed overrides, key -> value, as with --set.
+    set: dict[str, float] = dataclasses.field(default_factory=dict)
+    monte_carlo: MonteCarlo | None = None
+    sensitivity: Sensitivity | None = None
+    grid: Grid | None = None
+    nonlinear_map: NonlinearMap | None = None
+
+    @property
+    def kind(self) -> str:
+        return next(k for k in KINDS if getattr(self, k) is not None)
+
+    @property
+    def settings(self):
+        return getattr(self, self.kind)
+
+
+def load_study(path: str | Path) -> tuple[Study, str]:
+    """The study of a file, checked, and its text (the signature of its result store)."""
+    path = Path(path)
+    source = str(path)
+    try:
+        text = path.read_text()
+    except OSError as error:
+        raise ShimmyError(f"{source}: cannot be read: {error}") from error
+    try:
+        tree = yaml_load(data=text) if text.strip() else {}
+    except Exception as error:  # the YAML parser's own error, with its line number
+        raise ShimmyError(f"{source}: not valid YAML: {error}") from error
+    _check(tree, Study, source, "")
+    kinds = [k for k in KINDS if k in tree]
+    if len(kinds) != 1:
+        raise ShimmyError(f"{source}: give exactly one of {', '.join(KINDS)} "
+                          f"(found {', '.join(kinds) or 'none'})")
+    study = yaml_load_typed(schema=Study, data=text)
+    _check_values(study, source)
+    system = Path(study.system)
+    if not system.is_absolute() and (path.parent / system).is_file():
+        study.system = str(path.parent / system)
+    return study, text
+
+
+def _check(tree: Any, cls: type, source: str, prefix: str) -> None:
+    """Keys and types of the raw tree against the dataclass ``cls``."""
+    where = f"section '{prefix[:-1]}'" if prefix else "the top level"
+    if not isinstance(tree, dict):
+        raise ShimmyError(f"{source}: {where} must be a mapping of keys to values, not {tree!r}")
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    for key, value in tree.items():
+        if key not in fields:
+            raise ShimmyError(f"{source}: unknown key '{prefix}{key}'; the keys of {where} "
+                              f"are: {', '.join(fields)}")
+        _check_type(value, _hint(cls, key), source, prefix + key)
+
+
+def _hint(cls: type, name: str) -> Any:
+    import typing
+
+    return typing.get_type_hints(cls)[name]
+
+
+def _check_type(value: Any, hint: Any, source: str, key: str) -> None:
+    import typing
+
+    args = [a for a in typing.get_args(hint) if a is not type(None)]
+    origin = typing.get_origin(hint)
+    if dataclasses.is_dataclass(hint) or (args and dataclasses.is_dataclass(args[0])
+                                          and origin is not list and origin is not dict):
+        _check(value, hint if dataclasses.is_dataclass(hint) else args[0], source, key + ".")
+    elif origin is list:
+        if not isinstance(value, list):
+            _fail(source, key, value, "must be a list")
+        for k, item in enumerate(value):
+            _check_type(item, args[0], source, f"{key}[{k}]")
+    elif origin is dict:
+        if not isinstance(value, dict):
+            _fail(source, key, value, "must be a mapping")
+        for name, item in value.items():
+            _check_type(item, args[1], source, f"{key}.{name}")
+    else:
+        scalar = args[0] if args else hint
+        if value is None and args:
+            return
+        if isinstance(value, str) and scalar is not str:
+            value = _number(value)  # YAML 1.1 reads 1.0e4 (no exponent sign) as a text
+        numeric = isinstance(value, (int, float)) and not isinstance(value, bool)
+        ok = {float: numeric, int: numeric and float(value).is_integer(),
+              str: isinstance(value, str)}[scalar]
+        if not ok:
+            _fail(source, key, value, "must be " + {float: "a number", int: "a whole number",
+                                                   str: "a text"}[scalar])
+
+
+def _number(text: str) -> Any:
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def _fail(source: str, key: str, value: Any, rule: str) -> None:
+    raise ShimmyError(f"{source}: key '{key}' = {value!r}: {rule}")
+
+
+def _check_values(study: Study, source: str) -> None:
+    """Rules the types do not express: positive counts, distribution parameters, speeds."""
+    for k, speed in enumerate(study.speeds):
+        if not speed > 0.0:
+            _fail(source, f"speeds[{k}]", speed, "must be a positive number (m/s)")
+    kind, settings = study.kind, study.settings
+    if kind in ("monte_carlo", "sensitivity"):
+        count = "samples" if kind == "monte_carlo" else "base_samples"
+        if getattr(settings, count) < 2:
+            _fail(source, f"{kind}.{count}", getattr(settings, count), "must be at least 2")
+        if not settings.parameters:
+            _fail(source, f"{kind}.parameters", {}, "must name at least one parameter")
+        for key, spec in settings.parameters.items():
+            _check_distribution(spec, source, f"{kind}.parameters.{key}")
+    if kind == "monte_carlo":
+        names = list(settings.parameters)
+        for k, pair in enumerate(settings.correlations):
+            where = f"monte_carlo.correlations[{k}]"
+            if len(pair.keys) != 2 or not set(pair.keys) <= set(names) or \
+                    pair.keys[0] == pair.keys[1]:
+                _fail(source, where + ".keys", pair.keys,
+                      f"must be two different keys of monte_carlo.parameters ({', '.join(names)})")
+            if not -1.0 < pair.coefficient < 1.0:
+                _fail(source, where + ".coefficient", pair.coefficient,
+                      "must lie strictly between -1 and 1")
+    axes = {"grid": lambda s: s.axes, "nonlinear_map": lambda s: [s.x, s.y]}
+    if kind in axes:
+        if not axes[kind](settings):
+            _fail(source, "grid.axes", [], "must list at least one axis")
+        for k, axis in enumerate(axes[kind](settings)):
+            where = f"grid.axes[{k}]" if kind == "grid" else f"nonlinear_map.{'xy'[k]}"
+            if not axis.key:
+                _fail(source, where + ".key", axis.key, "must name a parameter key or speed")
+            if axis.count < 1:
+                _fail(source, where + ".count", axis.count, "must be a positive whole number")
+            if not (math.isfinite(axis.start) and math.isfinite(axis.stop)):
+                _fail(source, where, f"{axis.start}:{axis.stop}", "start and stop are required")
+        keys = [a.key for a in axes[kind](settings)]
+        if "speed" in keys and study.speeds:
+            _fail(source, "speeds", study.speeds, "must be absent when speed is an axis")
+    if kind == "nonlinear_map":
+        for name in ("small", "large", "duration", "window", "accuracy", "decayed"):
+            if not getattr(settings, name) > 0.0:
+                _fail(source, f"nonlinear_map.{name}", getattr(settings, name),
+                      "must be a positive number")
+    if getattr(settings, "chunk", 1) < 1:
+        _fail(source, f"{kind}.chunk", settings.chunk, "must be a positive whole number")
+
+
+def _check_distribution(spec: Distribution, source: str, where: str) -> None:
+    needs = {"normal": ("mean", "std"), "uniform": ("low", "high"),
+             "lognormal": ("mean", "std"), "truncated": ("mean", "std", "low", "high")}
+    if spec.distribution not in needs:
+        _fail(source, where + ".distribution", spec.distribution,
+              f"must be one of: {', '.join(DISTRIBUTIONS)}")
+    for name in needs[spec.distribution]:
+        if getattr(spec, name) is None:
+            _fail(source, f"{where}.{name}", None,
+                  f"is required for a {spec.distribution} distribution")
+    if spec.std is not None and not spec.std > 0.0:
+        _fail(source, where + ".std", spec.std, "must be a positive number")
+    if spec.low is not None and spec.high is not None and not spec.low < spec.high:
+        _fail(source, where, f"low {spec.low}, high {spec.high}", "low must be below high")
+    if spec.distribution == "lognormal" and not spec.mean > 0.0:
+        _fail(source, where + ".mean", spec.mean, "must be positive for a lognormal")
