@@ -22,4 +22,5 @@ COMMANDS: dict[str, tuple[str, str]] = {
                         "appendix C)"),
     "ring": ("ring", "in-plane flexible ring tyre: Campbell diagram, free and forced response "
                      "(La Paglia et al.)"),
+    "study": ("study", "Monte Carlo, sensitivity, grid or nonlinear map study on Dask"),
 }

@@ -129,8 +129,8 @@ class Study:
     tyre: str = "straight_tangent"
     # Forward speeds V [m/s]; empty: the system's (or speed is an axis).
     speeds: list[float] = dataclasses.field(default_factory=list)
-    # Fixed overrides, key -> value, as with --set.
-    set: dict[str, float] = dataclasses.field(default_factory=dict)
+    # Fixed overrides, key -> value, as with --set (numbers or texts: slip_law: fiala).
+    set: dict[str, float | str] = dataclasses.field(default_factory=dict)
     monte_carlo: MonteCarlo | None = None
     sensitivity: Sensitivity | None = None
     grid: Grid | None = None
@@ -207,18 +207,21 @@ def _check_type(value: Any, hint: Any, source: str, key: str) -> None:
             _fail(source, key, value, "must be a mapping")
         for name, item in value.items():
             _check_type(item, args[1], source, f"{key}.{name}")
-    else:
-        scalar = args[0] if args else hint
-        if value is None and args:
-            return
-        if isinstance(value, str) and scalar is not str:
-            value = _number(value)  # YAML 1.1 reads 1.0e4 (no exponent sign) as a text
-        numeric = isinstance(value, (int, float)) and not isinstance(value, bool)
-        ok = {float: numeric, int: numeric and float(value).is_integer(),
-              str: isinstance(value, str)}[scalar]
-        if not ok:
-            _fail(source, key, value, "must be " + {float: "a number", int: "a whole number",
-                                                   str: "a text"}[scalar])
+    elif value is not None or not args:
+        scalars = args or [hint]
+        if not any(_is(value, scalar) for scalar in scalars):
+            _fail(source, key, value, "must be " + " or ".join(
+                {float: "a number", int: "a whole number", str: "a text"}[s] for s in scalars))
+
+
+def _is(value: Any, scalar: type) -> bool:
+    """Whether a raw YAML value reads as ``scalar``."""
+    if scalar is str:
+        return isinstance(value, str)
+    if isinstance(value, str):
+        value = _number(value)  # YAML 1.1 reads 1.0e4 (no exponent sign) as a text
+    numeric = isinstance(value, (int, float)) and not isinstance(value, bool)
+    return numeric and (scalar is float or float(value).is_integer())
 
 
 def _number(text: str) -> Any:
