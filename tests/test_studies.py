@@ -211,14 +211,14 @@ grid:
 
 
 def test_nonlinear_outcomes_from_the_peaks_of_the_two_runs():
-    settings = NonlinearMap(small=0.01, large=0.3, decayed=0.1)
-    small = np.array([1e-4, 0.05, 1e-4, np.inf, 0.06])
-    large = np.array([2e-4, 0.052, 0.2, np.inf, np.inf])
+    settings = NonlinearMap(small=0.01, large=0.3, decayed=0.1, agree=0.1)
+    small = np.array([1e-4, 0.05, 1e-4, np.inf, 0.06, 0.006])
+    large = np.array([2e-4, 0.052, 0.2, np.inf, np.inf, 0.18])
     outcome, amplitude = classify(small, large, settings)
     assert [OUTCOMES[k] for k in outcome] == ["decays", "limit_cycle", "bistable", "diverges",
-                                             "diverges"]
+                                             "diverges", "unsettled"]
     assert amplitude[0] == 0.0 and amplitude[1] == pytest.approx(0.051)
-    assert amplitude[2] == 0.2 and np.isnan(amplitude[3])
+    assert amplitude[2] == 0.2 and np.isnan(amplitude[3]) and np.isnan(amplitude[5])
 
 
 @pytest.mark.parametrize(("text", "message"), [

@@ -15,8 +15,8 @@ from shimmy_drake.parameters import axis_label  # noqa: E402
 from shimmy_drake.tyres import tyre_label  # noqa: E402
 
 # Colours of the nonlinear outcomes, in the order of studies.nonlinear_map.OUTCOMES.
-_OUTCOME_COLOURS = ("#a6d96a", "#fdae61", "#abd9e9", "#d7191c")
-_OUTCOME_LABELS = ("decays", "limit cycle", "bistable", "diverges")
+_OUTCOME_COLOURS = ("#a6d96a", "#fdae61", "#abd9e9", "#d7191c", "#d9d9d9")
+_OUTCOME_LABELS = ("decays", "limit cycle", "bistable", "diverges", "unsettled")
 
 
 def _save(figure, path: Path) -> Path:
@@ -90,8 +90,9 @@ def plot_grid(result, path: Path) -> Path:
     if len(y) > 1 and len(x) > 1:
         filled = axis.contourf(x, y, fraction, levels=np.linspace(0, 1, 11), cmap="RdBu")
         figure.colorbar(filled, ax=axis, label="fraction of stable points [-]")
-        axis.contour(x, y, fraction, levels=[0.5], colors="black", linewidths=1.5)
-        axis.plot([], [], color="black", label="half of the points stable")
+        if fraction.min() < 0.5 < fraction.max():
+            axis.contour(x, y, fraction, levels=[0.5], colors="black", linewidths=1.5)
+            axis.plot([], [], color="black", label="half of the points stable")
         axis.set_ylabel(axis_label(y_key))
     else:
         axis.plot(x, fraction.ravel(), "o-", label="fraction of stable points")
@@ -115,19 +116,20 @@ def plot_nonlinear_map(result, plane: int, path: Path) -> Path:
     (y_key, y), (x_key, x) = result.axes[-2:]
     figure, axis = plt.subplots(figsize=(9, 6.5))
     outcome = result.outcome[plane]
+    count = len(_OUTCOME_LABELS)
     mesh = axis.pcolormesh(x, y, outcome, cmap=ListedColormap(_OUTCOME_COLOURS), vmin=-0.5,
-                           vmax=3.5, shading="nearest")
-    bar = figure.colorbar(mesh, ax=axis, ticks=range(4))
+                           vmax=count - 0.5, shading="nearest")
+    bar = figure.colorbar(mesh, ax=axis, ticks=range(count))
     bar.ax.set_yticklabels(_OUTCOME_LABELS)
     amplitude = result.amplitude[plane]
     if len(x) > 1 and len(y) > 1 and np.nanmax(np.nan_to_num(amplitude)) > 0.0:
         lines = axis.contour(x, y, np.nan_to_num(amplitude), colors="0.3", linewidths=0.8)
         axis.clabel(lines, fmt="%.3g rad", fontsize="x-small")
+        axis.plot([], [], color="0.3", linewidth=0.8, label="limit cycle amplitude |psi_a|")
     max_real = result.max_real[plane]
     if len(x) > 1 and len(y) > 1 and max_real.min() < 0.0 < max_real.max():
         axis.contour(x, y, max_real, levels=[0.0], colors="black", linewidths=2)
-    axis.plot([], [], color="black", linewidth=2, label="linear stability boundary")
-    axis.plot([], [], color="0.3", linewidth=0.8, label="limit cycle amplitude |psi_a|")
+        axis.plot([], [], color="black", linewidth=2, label="linear stability boundary")
     axis.legend(loc="upper left", fontsize="small", title=f"{tyre_label(result.tyre)} tyre")
     axis.set_xlabel(axis_label(x_key))
     axis.set_ylabel(axis_label(y_key))

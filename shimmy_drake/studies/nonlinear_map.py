@@ -2,11 +2,14 @@
 small and after a large steering disturbance, classified as
 
 - ``decays``: both runs die out (the straight running is stable for both disturbances);
-- ``limit_cycle``: both runs end on a sustained oscillation (its amplitude: the mean of the
-  two peaks, as in :mod:`~shimmy_drake.nonlinear.limit_cycles`);
+- ``limit_cycle``: both runs end on the same sustained oscillation, their peaks within
+  ``agree`` (relative) of each other (its amplitude: the mean of the two peaks, as in
+  :mod:`~shimmy_drake.nonlinear.limit_cycles`);
 - ``bistable``: the small disturbance dies out, the large one does not (a stable
   equilibrium beside a limit cycle: a subcritical Hopf bifurcation, thesis sec. 4.1);
-- ``diverges``: a run leaves the small-angle range without settling.
+- ``diverges``: a run leaves the small-angle range without settling;
+- ``unsettled``: neither run has died out, and their peaks still differ by more than
+  ``agree`` (relative): simulate longer.
 
 The linear boundary (largest real part = 0 of the linearized diagram) is computed on the
 same grid for the plot.
@@ -21,7 +24,7 @@ from shimmy_drake.studies.execution import Plan
 from shimmy_drake.studies.schema import NonlinearMap
 from shimmy_drake.studies.store import ChunkStore
 
-OUTCOMES = ("decays", "limit_cycle", "bistable", "diverges")
+OUTCOMES = ("decays", "limit_cycle", "bistable", "diverges", "unsettled")
 
 
 def points(axes: list) -> dict[str, np.ndarray]:
@@ -47,12 +50,15 @@ def plan(axes: list, settings: NonlinearMap, spec) -> Plan:
 def classify(peak_small: np.ndarray, peak_large: np.ndarray, settings: NonlinearMap
              ) -> tuple[np.ndarray, np.ndarray]:
     """Index into :data:`OUTCOMES` and the steady amplitude [rad] (0 where it decays, NaN
-    where a run diverges)."""
+    where a run diverges or the runs have not settled)."""
     threshold = settings.decayed * settings.small
     small_dies, large_dies = peak_small < threshold, peak_large < threshold
+    with np.errstate(invalid="ignore"):
+        agree = np.abs(peak_large - peak_small) <= settings.agree * np.maximum(peak_small,
+                                                                               peak_large)
     diverged = ~np.isfinite(peak_small) | (~np.isfinite(peak_large) & ~small_dies)
-    outcome = np.where(small_dies & large_dies, 0, np.where(small_dies, 2, 1))
-    outcome = np.where(diverged, 3, outcome)
+    outcome = np.select([diverged, small_dies & large_dies, small_dies, agree], [3, 0, 2, 1],
+                        4)
     amplitude = np.select([outcome == 0, outcome == 1, outcome == 2],
                           [0.0, 0.5 * (peak_small + peak_large), peak_large], np.nan)
     return outcome, amplitude

@@ -118,6 +118,9 @@ class NonlinearMap:
     accuracy: float = 1e-5
     # A run has decayed when its steady peak is below this fraction of the small start.
     decayed: float = 0.1
+    # Two sustained runs are on one limit cycle when their peaks differ by at most this
+    # fraction of the larger.
+    agree: float = 0.1
     chunk: int = 2
 
 
@@ -276,7 +279,7 @@ def _check_values(study: Study, source: str) -> None:
         if "speed" in keys and study.speeds:
             _fail(source, "speeds", study.speeds, "must be absent when speed is an axis")
     if kind == "nonlinear_map":
-        for name in ("small", "large", "duration", "window", "accuracy", "decayed"):
+        for name in ("small", "large", "duration", "window", "accuracy", "decayed", "agree"):
             if not getattr(settings, name) > 0.0:
                 _fail(source, f"nonlinear_map.{name}", getattr(settings, name),
                       "must be a positive number")
