@@ -31,7 +31,8 @@ def plot_monte_carlo(result, path: Path) -> Path:
     figure, (left, right) = plt.subplots(1, 2, figsize=(12, 4.8))
     p = result.probability_unstable
     low, high = np.array(result.ci95).T
-    left.errorbar(result.speeds, p, yerr=[p - low, high - p], fmt="o-", capsize=4,
+    below, above = np.maximum(p - low, 0.0), np.maximum(high - p, 0.0)  # rounding at 0, 1
+    left.errorbar(result.speeds, p, yerr=[below, above], fmt="o-", capsize=4,
                   label=f"{tyre_label(result.tyre)} tyre, 95 % interval (Wilson)")
     left.set_xlabel("forward speed V [m/s]")
     left.set_ylabel("probability of instability [-]")

@@ -100,9 +100,13 @@ def _client(executor: Executor, client) -> Iterator:
     if client is not None:
         yield client
         return
-    from dask.distributed import Client, LocalCluster
-
     from shimmy_drake.errors import ShimmyError
+
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError as error:
+        raise ShimmyError("a study on a cluster needs dask.distributed: pip install "
+                          "'shimmy-drake[studies]' (or run it with --workers 1)") from error
 
     if executor.scheduler is not None:
         try:
