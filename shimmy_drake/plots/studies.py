@@ -51,9 +51,9 @@ def plot_monte_carlo(result, path: Path) -> Path:
     right.grid(True, alpha=0.3)
     right.legend(fontsize="small", title=f"{tyre_label(result.tyre)} tyre")
     keys = ", ".join(result.values)
-    figure.suptitle(f"{result.system_name}\nMonte Carlo of {keys}: "
-                    f"{zeta.shape[0]} samples, V = "
-                    + ", ".join(f"{v:g}" for v in result.speeds) + " m/s")
+    figure.suptitle(f"{result.system_name}, V = "
+                    + ", ".join(f"{v:g}" for v in result.speeds) + " m/s\n"
+                    f"Monte Carlo of {zeta.shape[0]} samples: {keys}", fontsize="medium")
     figure.tight_layout()
     return _save(figure, path)
 
