@@ -14,7 +14,8 @@ overhead <= 10 %).
 3. Nonlinear map (truck, straight tangent tyre with Fiala's law, two simulations a point):
    the same two throughputs.
 4. Overhead: the serial executor (sampling, task dispatch, chunk files, summary) against
-   ``LinearEngine.scattered`` called on the same blocks in a loop, same process.
+   ``LinearEngine.scattered`` called on the same blocks in a loop, same process (best of
+   ``--repeat`` rounds, taking turns).
 """
 
 import argparse
