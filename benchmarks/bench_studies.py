@@ -4,6 +4,7 @@ overhead <= 10 %).
 
     python benchmarks/bench_studies.py [--samples 100000] [--overhead-samples 10000]
                                        [--grid 40] [--nonlinear 4x2] [--duration 1.0]
+                                       [--repeat 3] [--cpu]
 
 1. Linear Monte Carlo of the passenger car with the rigid ring tyre (caster and yaw
    stiffness random, 20 states): points per second on a LocalCluster of 1 and of 2 worker
@@ -16,6 +17,9 @@ overhead <= 10 %).
 4. Overhead: the serial executor (sampling, task dispatch, chunk files, summary) against
    ``LinearEngine.scattered`` called on the same blocks in a loop, same process (best of
    ``--repeat`` rounds, taking turns).
+
+``--cpu`` prints only the CPU time a point of each workload (engine alone, one process):
+the basis of the README's extrapolation to a large cluster.
 """
 
 import argparse
@@ -99,6 +103,18 @@ def overhead(path: Path, folder: Path, repeat: int) -> tuple[float, float]:
     return tuple(best_each([serial, direct], repeat))
 
 
+def cpu_per_point(path: Path, chunks: int) -> float:
+    """CPU seconds [s] a point of the engine alone, over the first ``chunks`` blocks (on a
+    shared machine the wall time measures the other jobs; CPU time extrapolates)."""
+    prepared = prepare(path)
+    engine(prepared.spec)
+    start = time.process_time()
+    for index in range(min(chunks, len(prepared.plan.sizes))):
+        method, *arguments = prepared.plan.block(index)
+        getattr(engine(prepared.spec), method)(*arguments)
+    return (time.process_time() - start) / sum(prepared.plan.sizes[:chunks])
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--samples", type=int, default=100_000)
@@ -107,6 +123,8 @@ def main() -> None:
     parser.add_argument("--grid", type=int, default=40, help="values per grid axis")
     parser.add_argument("--nonlinear", default="4x2", help="points NXxNY of the map")
     parser.add_argument("--duration", type=float, default=1.0, help="simulated time [s]")
+    parser.add_argument("--cpu", action="store_true",
+                        help="only the CPU time a point of each workload, no clusters")
     args = parser.parse_args()
     nx, ny = (int(n) for n in args.nonlinear.split("x"))
     with tempfile.TemporaryDirectory() as scratch:
@@ -120,6 +138,11 @@ def main() -> None:
         grid.write_text(GRID.format(n=args.grid))
         small = folder / "overhead.yaml"
         small.write_text(MONTE_CARLO.format(samples=args.overhead_samples))
+        if args.cpu:
+            for name, path, chunks in (("linear Monte Carlo", linear, 2), ("grid", grid, 4),
+                                       ("nonlinear map", nonlinear, 2)):
+                print(f"{name}: {1e3 * cpu_per_point(path, chunks):.4g} ms CPU a point")
+            return
         serial, direct = overhead(small, folder, args.repeat)
         print(f"overhead, {args.overhead_samples} rigid ring samples: serial executor "
               f"{serial:.2f} s, engine alone {direct:.2f} s, "
