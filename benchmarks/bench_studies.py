@@ -77,7 +77,7 @@ def throughput(path: Path, workers: int, folder: Path) -> float:
     from dask.distributed import Client, LocalCluster
 
     with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                      dashboard_address=None, env=WORKER_ENVIRONMENT,
+                      dashboard_address=":0", env=WORKER_ENVIRONMENT,
                       silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
         client.run(lambda: __import__("shimmy_drake.studies.engines"))  # imports: warm
         points = sum(prepare(path).plan.sizes)

@@ -64,7 +64,7 @@ def cluster_client():
     from dask.distributed import Client, LocalCluster
 
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                      dashboard_address=None, env=WORKER_ENVIRONMENT,
+                      dashboard_address=":0", env=WORKER_ENVIRONMENT,
                       silence_logs=logging.ERROR) as cluster, Client(cluster) as client:
         yield client
 

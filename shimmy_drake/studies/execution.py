@@ -118,7 +118,7 @@ def _client(executor: Executor, client) -> Iterator:
             yield remote
         return
     with LocalCluster(n_workers=executor.workers, threads_per_worker=1, processes=True,
-                      dashboard_address=None, env=WORKER_ENVIRONMENT,
+                      dashboard_address=":0", env=WORKER_ENVIRONMENT,
                       silence_logs=logging.ERROR) as cluster, Client(cluster) as local:
         yield local
 
