@@ -8,12 +8,14 @@ result (each matrix's eigenvalues do not depend on the block it is computed in).
 """
 
 import dataclasses
+import functools
 import time
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
+from shimmy_drake.analysis.parallel import Workers
 from shimmy_drake.analysis.state_space import StateMatrixGrid, assemble
 from shimmy_drake.diagrams import FrontAxleModel
 from shimmy_drake.errors import ShimmyError
@@ -46,27 +48,23 @@ class StabilityMap:
     amplitude_ratio: np.ndarray = None
     frequency_hz: np.ndarray = None
 
-    @property
+    @functools.cached_property
     def stable(self) -> np.ndarray:
+        """Every eigenvalue in the open left half plane (computed once: writers index it
+        point by point)."""
         return self.max_real < 0.0
 
     def document(self) -> dict:
-        """The contract JSON of ``map --json``."""
+        """The contract JSON of ``map --json``, its grids as numpy arrays (NaN: null) for
+        :func:`shimmy_drake.io.number_text.dumps`."""
         return {
             "tyre": self.tyre, "system": self.system_name,
-            "x": {"key": self.x_key, "values": self.x_values.tolist()},
-            "y": {"key": self.y_key, "values": self.y_values.tolist()},
-            "speeds": self.speeds.tolist(),
-            "max_real": self.max_real.tolist(), "stable": self.stable.tolist(),
-            "monotonic": self.monotonic.tolist(),
-            "amplitude_ratio": _nulls(self.amplitude_ratio),
-            "frequency_hz": _nulls(self.frequency_hz),
+            "x": {"key": self.x_key, "values": self.x_values},
+            "y": {"key": self.y_key, "values": self.y_values},
+            "speeds": self.speeds, "max_real": self.max_real, "stable": self.stable,
+            "monotonic": self.monotonic, "amplitude_ratio": self.amplitude_ratio,
+            "frequency_hz": self.frequency_hz,
         }
-
-
-def _nulls(array: np.ndarray) -> list:
-    """Nested lists with None where NaN (JSON has no NaN)."""
-    return np.where(np.isfinite(array), array, None).tolist()
 
 
 def row_summary(A: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -86,38 +84,53 @@ def row_summary(A: np.ndarray) -> tuple[np.ndarray, ...]:
     return least_stable.real, is_real & (least_stable.real > 0.0), ratio, frequency
 
 
+def map_axes(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str, np.ndarray],
+             speeds: np.ndarray | None) -> list[tuple[str, np.ndarray]]:
+    """The grid's axes (speed, y, x) as (key, values); the speed axis holds the system's
+    speed when speed is the x or y axis, or when no ``speeds`` are given."""
+    if "speed" in (x[0], y[0]) and speeds is not None:
+        raise ShimmyError("speed is a map axis: give no --speed")
+    if speeds is None or "speed" in (x[0], y[0]):
+        speeds = model.system.speed
+    return [("speed", np.atleast_1d(np.asarray(speeds, float))),
+            (y[0], np.asarray(y[1], float)), (x[0], np.asarray(x[1], float))]
+
+
 def stability_map(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str, np.ndarray],
                   speeds: np.ndarray | None = None, *, partial: Path | None = None,
-                  resume: bool = False, on_row: Callable[[], None] | None = None) -> StabilityMap:
+                  resume: bool = False, on_row: Callable[[], None] | None = None,
+                  threads: int | None = None) -> StabilityMap:
     """The map of ``model`` over ``x`` and ``y`` = (key, values), at each of ``speeds``.
 
     ``partial``: a file in which the rows done so far are saved (every few seconds and on
     any interruption); with ``resume`` the map continues from it. ``on_row`` is called once
-    for each row done (progress).
+    for each row done (progress). ``threads``: each block of rows is split over this many
+    threads (default: every available core).
     """
-    if "speed" in (x[0], y[0]) and speeds is not None:
-        raise ShimmyError("speed is a map axis: give no --speed")
-    speeds = np.atleast_1d(np.asarray(model.system.speed if speeds is None else speeds, float))
-    axes = [("speed", speeds), (y[0], np.asarray(y[1], float)), (x[0], np.asarray(x[1], float))]
-    if "speed" in (x[0], y[0]):
-        axes[0] = ("speed", np.array([model.system.speed]))
-        speeds = axes[0][1]
+    axes = map_axes(model, x, y, speeds)
+    speeds = axes[0][1]
     grid = StateMatrixGrid(model)
     pieces = grid.pieces(axes)
     shape = tuple(len(values) for _, values in axes)
     state = _State.start(shape, partial, resume, _signature(model, axes))
     last_save = time.perf_counter()
-    rows_per_block = max(1, _BLOCK // shape[2])
+    workers = Workers(threads)
+    rows_per_block = workers.count * max(1, _BLOCK // shape[2])
+
+    def summary(s: int, rows: np.ndarray) -> tuple[np.ndarray, ...]:
+        block = assemble(block_pieces(pieces, s, rows))
+        return row_summary(np.broadcast_to(block, (rows.size, shape[2]) + block.shape[-2:]))
+
     try:
         for s in range(shape[0]):
             for start in range(0, shape[1], rows_per_block):
                 todo = np.flatnonzero(~state.done[s, start:start + rows_per_block]) + start
                 if todo.size == 0:
                     continue
-                block = assemble(_rows(pieces, s, todo))
-                A = np.broadcast_to(block, (todo.size, shape[2]) + block.shape[-2:])
+                parts = workers.over(functools.partial(summary, s), todo)
                 (state.max_real[s, todo], state.monotonic[s, todo],
-                 state.amplitude_ratio[s, todo], state.frequency_hz[s, todo]) = row_summary(A)
+                 state.amplitude_ratio[s, todo], state.frequency_hz[s, todo]) = (
+                    np.concatenate(column) for column in zip(*parts, strict=True))
                 for j in todo:
                     state.done[s, j] = True
                     if on_row is not None:
@@ -129,6 +142,8 @@ def stability_map(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str
         if partial is not None:
             state.save(partial)
         raise
+    finally:
+        workers.close()
     if partial is not None and partial.exists():
         partial.unlink()
     return StabilityMap(model.tyre_name, model.system.name, x[0], axes[2][1], y[0], axes[1][1],
@@ -136,7 +151,7 @@ def stability_map(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str
                         state.frequency_hz)
 
 
-def _rows(pieces: dict, s: int, rows: np.ndarray) -> dict:
+def block_pieces(pieces: dict, s: int, rows: np.ndarray) -> dict:
     """The pieces for rows ``rows`` of speed ``s``: shape (rows or 1, x or 1, ...)."""
     def pick(array: np.ndarray) -> np.ndarray:
         along_y = rows if array.shape[1] > 1 else [0]

@@ -7,13 +7,16 @@ eta = |psi_a| / |y_a| [rad/m] from the right eigenvector, and the relative phase
 are the (at most two) complex pairs in which the suspension coordinates participate most,
 and by at least 10 %; the rest are tyre modes. Participation uses the left and right
 eigenvectors (Perez-Arriaga's participation factors |w_ki v_ki|), which, unlike eigenvector
-magnitudes, do not depend on the units of the states.
+magnitudes, do not depend on the units of the states; the left eigenvectors are the rows
+of V^-1 (W^H V = I), from numpy's batched ``eig``.
 """
 
 import dataclasses
+from collections.abc import Sequence
 
 import numpy as np
-import scipy.linalg
+
+from shimmy_drake.analysis.parallel import Workers
 
 # States that make a mode a suspension mode.
 SUSPENSION_STATES = ("y_a", "psi_a", "dy_a", "dpsi_a")
@@ -88,9 +91,30 @@ def _real_floor(values: np.ndarray) -> float:
 
 def modal_analysis(a_matrix: np.ndarray, state_names: tuple[str, ...]) -> ModalAnalysis:
     """Eigen-decompose ``a_matrix`` and classify its oscillatory modes."""
-    values, left, right = scipy.linalg.eig(a_matrix, left=True, right=True)
+    values, right = np.linalg.eig(a_matrix)
+    return _classified(values, np.linalg.inv(right).conj().T, right, tuple(state_names))
+
+
+def modal_analyses(a_matrices: np.ndarray, state_names: Sequence[str],
+                   threads: int | None = None) -> list[ModalAnalysis]:
+    """:func:`modal_analysis` of each matrix of a stack (k, n, n), the eigen-decompositions
+    batched and split over ``threads`` (default: every available core)."""
+    def decomposed(part: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        values, right = np.linalg.eig(a_matrices[part])
+        return values, np.swapaxes(np.linalg.inv(right).conj(), -1, -2), right
+
+    with Workers(threads) as workers:
+        parts = workers.over(decomposed, np.arange(len(a_matrices)))
+    return [_classified(values, left, right, tuple(state_names))
+            for part in parts for values, left, right in zip(*part, strict=True)]
+
+
+def _classified(values: np.ndarray, left: np.ndarray, right: np.ndarray,
+                state_names: tuple[str, ...]) -> ModalAnalysis:
+    """The modes of one eigen-decomposition (columns of ``left`` and ``right``)."""
+    values = values.astype(complex)  # numpy's eig is real when every eigenvalue is
     order = np.lexsort((values.imag, -values.real))
-    values, left, right = values[order], left[:, order], right[:, order]
+    values, left, right = values[order], left[:, order], right[:, order].astype(complex)
     suspension = [state_names.index(s) for s in SUSPENSION_STATES if s in state_names]
     psi_index = state_names.index("psi_a")
     y_index = state_names.index("y_a") if "y_a" in state_names else None

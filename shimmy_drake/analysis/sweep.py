@@ -5,10 +5,9 @@ import dataclasses
 from collections.abc import Sequence
 
 import numpy as np
-import scipy.optimize
 
 from shimmy_drake.analysis.linearize import state_matrix
-from shimmy_drake.analysis.modes import ModalAnalysis, Mode, modal_analysis
+from shimmy_drake.analysis.modes import ModalAnalysis, Mode, modal_analyses, modal_analysis
 from shimmy_drake.analysis.state_space import StateMatrixGrid
 from shimmy_drake.analysis.tracking import ModeTracks, modal_assurance, track_suspension_modes
 from shimmy_drake.diagrams import FrontAxleModel
@@ -25,16 +24,18 @@ def modes_at(model: FrontAxleModel, speed: float | None = None,
 
 
 def parameter_sweep(model: FrontAxleModel, key: str, values: Sequence[float],
-                    speed: float | None = None) -> tuple[list[ModalAnalysis], ModeTracks]:
+                    speed: float | None = None, *, threads: int | None = None
+                    ) -> tuple[list[ModalAnalysis], ModeTracks]:
     """Modes at each value of ``key`` (a parameter key or ``speed``), at ``speed`` (default:
-    the system's), and the suspension modes tracked from the first value."""
+    the system's), and the suspension modes tracked from the first value; the
+    eigen-decompositions on ``threads`` threads (default: every available core)."""
     values = np.asarray(values, dtype=float)
     axes = [(key, values)]
     if speed is not None and key != "speed":
         axes.insert(0, ("speed", np.array([speed])))
     n = len(model.state_names)
     A = StateMatrixGrid(model).matrices(axes).reshape(len(values), n, n)
-    analyses = [modal_analysis(a, model.state_names) for a in A]
+    analyses = modal_analyses(A, model.state_names, threads)
     return analyses, track_suspension_modes(values, analyses)
 
 
@@ -58,6 +59,8 @@ def critical_speeds(model: FrontAxleModel, speeds: Sequence[float],
     """Zero crossings of each tracked suspension mode's damping ratio over ``speeds``,
     refined by Brent's method on the damping of the mode that continues the tracked one
     (largest modal assurance with its eigenvector at the lower grid speed)."""
+    import scipy.optimize
+
     speeds = np.asarray(speeds, dtype=float)
     if tracks is None:
         _, tracks = speed_sweep(model, speeds)

@@ -9,7 +9,6 @@ import dataclasses
 from collections.abc import Sequence
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from shimmy_drake.analysis.modes import ModalAnalysis, Mode
 
@@ -59,6 +58,8 @@ def _match(previous: list[Mode], candidates: list[Mode]) -> list[Mode]:
     the previous eigenvector so that the mode can be found again later."""
     def absent(mode: Mode) -> Mode:
         return dataclasses.replace(mode, eigenvalue=complex(np.nan, np.nan))
+
+    from scipy.optimize import linear_sum_assignment  # here: ``modes`` starts without scipy
 
     if not candidates:
         return [absent(m) for m in previous]

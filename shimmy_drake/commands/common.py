@@ -3,7 +3,6 @@ switch. Light to import: the parser of every command uses it."""
 
 import argparse
 import dataclasses
-import json
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -121,9 +120,12 @@ def check_smiley(args: argparse.Namespace, system) -> None:
 
 def emit(args: argparse.Namespace, document: Callable[[], dict] | None,
          write: Callable[[], Sequence[Path]]) -> int:
-    """Print the JSON ``document()`` with --json, else write the files and print their paths."""
+    """Print the JSON ``document()`` with --json (numpy arrays in it formatted by
+    :func:`shimmy_drake.io.number_text.dumps`), else write the files and print their paths."""
     if args.json:
-        print(json.dumps(document()))
+        from shimmy_drake.io.number_text import dumps
+
+        print(dumps(document()))
     else:
         for path in write():
             print(path)

@@ -4,11 +4,8 @@ mode tracking over parameter keys, as JSON, or as NPZ, CSV and PNG files."""
 import argparse
 import sys
 from pathlib import Path
+from typing import Any
 
-import matplotlib.pyplot as plt
-import numpy as np
-
-from shimmy_drake.analysis.maps import StabilityMap, stability_map
 from shimmy_drake.commands.common import (
     Command,
     check_smiley,
@@ -20,17 +17,16 @@ from shimmy_drake.commands.common import (
     system_options,
     tyre_option,
 )
-from shimmy_drake.diagrams import build_front_axle
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.io.output import save_figure, write_csv, write_npz
-from shimmy_drake.io.progress import Progress
-from shimmy_drake.parameters import CasteredWheelSystem, System, field_of, with_values
-from shimmy_drake.plots.maps import plot_amplitude_ratio, plot_max_real
 
 
-def parse_axis(text: str, option: str, system: System) -> tuple[str, np.ndarray]:
+def parse_axis(text: str, option: str, system: Any) -> tuple[str, Any]:
     """``KEY=START:STOP:N`` as (key, N evenly spaced values), each value checked against
     the key's rule (``speed`` included)."""
+    import numpy as np
+
+    from shimmy_drake.parameters import field_of, with_values
+
     key, sep, grid = text.partition("=")
     parts = grid.split(":")
     try:
@@ -49,32 +45,50 @@ def parse_axis(text: str, option: str, system: System) -> tuple[str, np.ndarray]
     return key, np.linspace(start, stop, count)
 
 
-def run_map(system: System, tyre: str, x, y, speeds, *, out: Path | None,
-            resume: bool = False, quiet: bool = False) -> StabilityMap:
-    """The map, with a progress line on stderr and, with ``out``, a resumable partial file."""
+def run_map(system: Any, tyre: str, x, y, speeds, *, out: Path | None,
+            resume: bool = False, quiet: bool = False, threads: int | None = None) -> Any:
+    """The map, with a progress line on stderr and, with ``out``, a resumable partial file;
+    ``threads``: default every available core."""
+    from shimmy_drake.analysis.maps import stability_map
+    from shimmy_drake.diagrams import build_front_axle
+    from shimmy_drake.io.progress import Progress
+
     model = build_front_axle(system, tyre)
     rows = len(y[1]) * (1 if speeds is None or "speed" in (x[0], y[0]) else len(speeds))
     progress = None if quiet else Progress(f"map {tyre}", rows)
     partial = None if out is None else Path(out) / f"map_{tyre}.partial.npz"
     return stability_map(model, x, y, speeds, partial=partial, resume=resume,
-                         on_row=None if progress is None else progress.advance)
+                         on_row=None if progress is None else progress.advance,
+                         threads=threads)
 
 
-def write_map(m: StabilityMap, system: System, out: Path) -> list[Path]:
-    """map_<tyre>.npz, map_<tyre>.csv and one PNG per speed."""
+def _grid_columns(m: Any) -> list:
+    """The speed, y and x of every grid point, in the order of ``m.stable.ravel()``."""
+    import numpy as np
+
+    return [c.ravel() for c in np.meshgrid(m.speeds, m.y_values, m.x_values, indexing="ij")]
+
+
+def write_map(m: Any, system: Any, out: Path) -> list[Path]:
+    """map_<tyre>.npz, map_<tyre>.csv (one vectorised write) and one PNG per speed."""
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from shimmy_drake.io.output import save_figure, write_columns, write_npz
+    from shimmy_drake.parameters import CasteredWheelSystem
+    from shimmy_drake.plots.maps import plot_amplitude_ratio, plot_max_real
+
     out = Path(out)
     paths = [write_npz(out / f"map_{m.tyre}.npz", x_key=np.array(m.x_key),
                        x_values=m.x_values, y_key=np.array(m.y_key), y_values=m.y_values,
                        speeds=m.speeds, max_real=m.max_real, monotonic=m.monotonic,
                        stable=m.stable, amplitude_ratio=m.amplitude_ratio,
                        frequency_hz=m.frequency_hz)]
-    rows = [[m.speeds[s], m.y_values[j], m.x_values[i], m.max_real[s, j, i],
-             bool(m.stable[s, j, i]), bool(m.monotonic[s, j, i]), m.amplitude_ratio[s, j, i],
-             m.frequency_hz[s, j, i]]
-            for s, j, i in np.ndindex(m.max_real.shape)]
-    paths.append(write_csv(out / f"map_{m.tyre}.csv",
-                           ["speed_m_s", m.y_key, m.x_key, "max_real_1_s", "stable",
-                            "monotonic", "amplitude_ratio", "frequency_hz"], rows))
+    paths.append(write_columns(
+        out / f"map_{m.tyre}.csv", ["speed_m_s", m.y_key, m.x_key, "max_real_1_s", "stable",
+                                    "monotonic", "amplitude_ratio", "frequency_hz"],
+        _grid_columns(m) + [a.ravel() for a in (m.max_real, m.stable, m.monotonic,
+                                                  m.amplitude_ratio, m.frequency_hz)]))
     castered = isinstance(system, CasteredWheelSystem)
     for s, speed in enumerate(m.speeds):
         figure = (plot_amplitude_ratio(m, system.name, s) if castered
@@ -84,29 +98,31 @@ def write_map(m: StabilityMap, system: System, out: Path) -> list[Path]:
     return paths
 
 
-def run_sweep(system: System, tyres: list[str], axis, speed: float | None) -> dict:
+def run_sweep(system: Any, tyres: list[str], axis, speed: float | None,
+              threads: int | None = None) -> dict:
     """Tracked suspension modes of each tyre model along ``axis`` = (key, values)."""
     from shimmy_drake.analysis.sweep import parameter_sweep
+    from shimmy_drake.diagrams import build_front_axle
 
-    return {tyre: parameter_sweep(build_front_axle(system, tyre), axis[0], axis[1], speed)[1]
-            for tyre in tyres}
+    return {tyre: parameter_sweep(build_front_axle(system, tyre), axis[0], axis[1], speed,
+                                  threads=threads)[1] for tyre in tyres}
 
 
-def sweep_document(system: System, tyre: str, key: str, tracks, speed: float) -> dict:
+def sweep_document(system: Any, tyre: str, key: str, tracks, speed: float) -> dict:
     """JSON of ``sweep --json``: the tracked modes' frequency [Hz], damping ratio [-],
     amplitude ratio [rad/m] and phase [deg] (null where a mode is not oscillatory)."""
-    def column(values: np.ndarray) -> list:
-        return [None if not np.isfinite(v) else float(v) for v in values]
-
-    modes = [{attribute: column(getattr(tracks, attribute)[:, j])
+    modes = [{attribute: getattr(tracks, attribute)[:, j]
               for attribute in ("frequency_hz", "damping_ratio", "amplitude_ratio",
                                 "phase_deg")} for j in range(tracks.num_modes)]
     return {"system": system.name, "tyre": tyre, "speed": speed,
-            "param": {"key": key, "values": tracks.values.tolist()}, "modes": modes}
+            "param": {"key": key, "values": tracks.values}, "modes": modes}
 
 
-def write_sweep(tracks: dict, key: str, system: System, speed: float, out: Path) -> list[Path]:
+def write_sweep(tracks: dict, key: str, system: Any, speed: float, out: Path) -> list[Path]:
     """sweep_<key>.csv and sweep_<key>.png."""
+    import matplotlib.pyplot as plt
+
+    from shimmy_drake.io.output import save_figure, write_csv
     from shimmy_drake.plots.maps import plot_mode_tracks
 
     out = Path(out)
@@ -124,6 +140,56 @@ def write_sweep(tracks: dict, key: str, system: System, speed: float, out: Path)
     return paths
 
 
+def write_stable_region(region: Any, system: Any, out: Path) -> list[Path]:
+    """map_<tyre>_stable.npz and .csv (flags), map_<tyre>_boundary.csv (refined points)
+    and one PNG per speed."""
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from shimmy_drake.io.output import save_figure, write_columns, write_npz
+    from shimmy_drake.plots.stable_region import plot_stable_region
+
+    out = Path(out)
+    stem = f"map_{region.tyre}"
+    paths = [write_npz(out / f"{stem}_stable.npz", x_key=np.array(region.x_key),
+                       x_values=region.x_values, y_key=np.array(region.y_key),
+                       y_values=region.y_values, speeds=region.speeds, stable=region.stable,
+                       boundary=region.boundary, along=region.along),
+             write_columns(out / f"{stem}_stable.csv",
+                           ["speed_m_s", region.y_key, region.x_key, "stable"],
+                           _grid_columns(region) + [region.stable.ravel()])]
+    if region.refine:
+        paths.append(write_boundary(out / f"{stem}_boundary.csv", region))
+    for s, speed in enumerate(region.speeds):
+        figure = plot_stable_region(region, system, s)
+        paths.append(save_figure(figure, out / f"{stem}_stable_{speed:g}ms.png"))
+        plt.close(figure)
+    return paths
+
+
+def write_boundary(path: Path, region: Any) -> Path:
+    """The refined boundary points: speed, y, x and the axis bisected."""
+    from shimmy_drake.io.number_text import number_strings
+    from shimmy_drake.io.output import write_csv
+
+    columns = [number_strings(region.boundary[:, k]) for k in range(3)]
+    return write_csv(path, ["speed_m_s", region.y_key, region.x_key, "along"],
+                     zip(*columns, region.along.tolist(), strict=True))
+
+
+def threads_option(parser: argparse.ArgumentParser) -> None:
+    """``--threads N``: threads for the eigenvalues (default: every available core)."""
+    parser.add_argument("--threads", type=int, metavar="N",
+                        help="threads for the eigenvalues (default: every available core)")
+
+
+def threads_of(args: argparse.Namespace) -> int | None:
+    """``--threads``, checked: a positive integer, or None (every available core)."""
+    if args.threads is not None and args.threads < 1:
+        raise ShimmyError(f"--threads {args.threads}: must be a positive integer")
+    return args.threads
+
+
 def map_arguments(parser: argparse.ArgumentParser) -> None:
     system_options(parser, speed=False)
     tyre_option(parser, many=False)
@@ -138,6 +204,13 @@ def map_arguments(parser: argparse.ArgumentParser) -> None:
                         help="castered stretched string: Pade model (default) or Smiley")
     parser.add_argument("--resume", action="store_true",
                         help="continue an interrupted map from its partial file in --out")
+    threads_option(parser)
+    parser.add_argument("--stable-only", action="store_true",
+                        help="stability flags alone, by Routh-Hurwitz where it pays (models "
+                             "of at most 10 states), the boundary checked by eigenvalues")
+    parser.add_argument("--refine", type=float, metavar="FRACTION",
+                        help="with --stable-only: bisect the boundary to this fraction of a "
+                             "grid step, e.g. 0.001")
 
 
 def map_run(args: argparse.Namespace) -> int:
@@ -146,6 +219,20 @@ def map_run(args: argparse.Namespace) -> int:
     system = load_system(args.system, args.overrides)
     x, y = parse_axis(args.x, "--x", system), parse_axis(args.y, "--y", system)
     chosen = None if args.speed is None else speeds(args.speed)
+    threads = threads_of(args)
+    if args.refine is not None and not (args.stable_only and 0.0 < args.refine < 1.0):
+        raise ShimmyError(f"--refine {args.refine:g}: needs --stable-only and "
+                          "0 < FRACTION < 1 (of a grid step)")
+    if args.stable_only:
+        if args.delay == "smiley" or args.resume:
+            raise ShimmyError("--stable-only takes neither --delay smiley nor --resume")
+        from shimmy_drake.analysis.stable_region import stable_region
+        from shimmy_drake.diagrams import build_front_axle
+
+        region = stable_region(build_front_axle(system, args.tyre), x, y, chosen,
+                               refine=args.refine, threads=threads)
+        return emit(args, region.document, lambda: write_stable_region(region, system,
+                                                                        args.out))
     if args.delay == "smiley":
         from shimmy_drake.analysis.castered import smiley_map
 
@@ -157,7 +244,8 @@ def map_run(args: argparse.Namespace) -> int:
               f"{discarded} of {result.max_real.size} grid points", file=sys.stderr)
     else:
         result = run_map(system, args.tyre, x, y, chosen,
-                         out=None if args.json else args.out, resume=args.resume)
+                         out=None if args.json else args.out, resume=args.resume,
+                         threads=threads)
     return emit(args, result.document, lambda: write_map(result, system, args.out))
 
 
@@ -168,13 +256,14 @@ def sweep_arguments(parser: argparse.ArgumentParser) -> None:
                         help="the swept parameter key, or speed")
     parser.add_argument("--speed", type=float, help="forward speed V [m/s] (default: system's)")
     output_options(parser)
+    threads_option(parser)
 
 
 def sweep_run(args: argparse.Namespace) -> int:
     system = load(args)
     axis = parse_axis(args.param, "--param", system)
     tyres = one_tyre_for_json(args, system)
-    tracks = run_sweep(system, tyres, axis, system.speed)
+    tracks = run_sweep(system, tyres, axis, system.speed, threads_of(args))
     return emit(args, lambda: sweep_document(system, tyres[0], axis[0], tracks[tyres[0]],
                                              system.speed),
                 lambda: write_sweep(tracks, axis[0], system, system.speed, args.out))

@@ -42,6 +42,18 @@ def write_csv(path: Path, header: Sequence[str], rows: Iterable[Sequence]) -> Pa
     return write_text(path, buffer.getvalue())
 
 
+def write_columns(path: Path, header: Sequence[str], columns: Sequence) -> Path:
+    """Write a CSV file of equally long numeric columns (numpy arrays) atomically, each
+    column formatted by one vectorised call (:mod:`.number_text`: floats with its
+    significant digits, ``nan`` where not finite, booleans ``True``/``False``, as
+    :func:`write_csv` writes them); returns the path."""
+    from shimmy_drake.io.number_text import number_strings
+
+    text = [number_strings(c, missing="nan", booleans=("False", "True")) for c in columns]
+    lines = [",".join(header)] + list(map(",".join, zip(*text, strict=True)))
+    return write_text(path, "\n".join(lines) + "\n")
+
+
 def save_figure(figure, path: Path) -> Path:
     """Save a matplotlib figure atomically (format from the suffix); returns the path."""
     path = Path(path)

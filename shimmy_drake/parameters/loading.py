@@ -9,6 +9,7 @@ the rule. Derived quantities (eq. 2.41-2.44, wheel totals) are in
 """
 
 import dataclasses
+import functools
 import typing
 from collections.abc import Iterator, Sequence
 from pathlib import Path
@@ -157,7 +158,9 @@ def _section_type(cls: type, name: str) -> type | None:
     return hint if dataclasses.is_dataclass(hint) else None
 
 
+@functools.cache
 def _hints(cls: type) -> dict[str, Any]:
+    """The field types of a schema class, resolved once (``with_values`` asks per value)."""
     return typing.get_type_hints(cls)
 
 

@@ -8,6 +8,7 @@ YAML loader's internals; :func:`check_value` checks one value against its rule.
 
 import dataclasses
 import enum
+import functools
 import math
 import typing
 from typing import Any
@@ -52,7 +53,9 @@ class Rule(enum.Enum):
         }[self]
 
 
+@functools.cache
 def _hints(cls: type) -> dict[str, Any]:
+    """The field types of a schema class, resolved once (``with_values`` asks per value)."""
     return typing.get_type_hints(cls)
 
 

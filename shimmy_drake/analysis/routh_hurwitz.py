@@ -1,0 +1,87 @@
+"""Stability of a stack of state matrices without their eigenvalues: the characteristic
+polynomial by the Faddeev-LeVerrier recursion and the Routh-Hurwitz criterion, batched.
+
+For A (n x n) the recursion M_1 = I, c_1 = -tr(A), M_k = A M_(k-1) + c_(k-1) I,
+c_k = -tr(A M_k) / k gives det(s I - A) = s^n + c_1 s^(n-1) + ... + c_n
+(Gantmacher, *The Theory of Matrices*, vol. 1, ch. IV sec. 4). A is first divided by a
+positive scale (its largest entry), which scales the roots alike and leaves their half plane
+unchanged. The polynomial is Hurwitz, every root in the open left half plane, exactly when
+every entry of the first column of its Routh array is positive (Gantmacher vol. 2, ch. XV
+sec. 6); thesis sec. 4.3 applies the same criterion to the straight tangent axle's quintic
+(eq. 4.39-4.44).
+
+Each first-column entry is compared with the rounding of the Routh array: the same
+recursion run on absolute values gives a magnitude m, and the first-order rounding error of
+an entry is at most about n u m (u = 1.1e-16; Higham, *Accuracy and Stability of Numerical
+Algorithms*, sec. 3.1). An entry below ``_SAFETY`` times that, or a non-finite one, leaves
+the flag *uncertain*: the caller decides those by the eigenvalues. The rounding of the
+recursion for the coefficients is not bounded here (its bound on |A| is pessimistic by many
+orders and costs as much as the recursion): the caller checks the flags next to every flag
+change by the eigenvalues, which catches it. Before the recursion A is balanced by one
+diagonal similarity (LAPACK's ``gebal`` on the entrywise largest |A| of the stack), which
+leaves the polynomial unchanged and its rounding smaller.
+"""
+
+import numpy as np
+import scipy.linalg
+
+# Factor above the first-order rounding bound n u m below which a first-column entry counts
+# as zero [-].
+_SAFETY = 1.0e3
+
+
+def characteristic_polynomial(A: np.ndarray) -> np.ndarray:
+    """Coefficients [1, c_1, ..., c_n] of det(s I - A/scale) for a stack of matrices, A
+    balanced and divided by its largest entry."""
+    A = np.asarray(A, dtype=float)
+    n = A.shape[-1]
+    _, (d, _) = scipy.linalg.matrix_balance(np.max(np.abs(A.reshape(-1, n, n)), axis=0),
+                                            permute=False, separate=True)
+    A = A * (d[None, :] / d[:, None])
+    scale = np.max(np.abs(A), axis=(-2, -1), keepdims=True)
+    A = A / np.where(scale > 0.0, scale, 1.0)
+    c = np.empty(A.shape[:-2] + (n + 1,))
+    c[..., 0] = 1.0
+    diagonal = np.arange(n)
+    AM = np.zeros_like(A)
+    for k in range(1, n + 1):
+        M = AM
+        M[..., diagonal, diagonal] += c[..., k - 1, None]
+        AM = A @ M
+        c[..., k] = -np.trace(AM, axis1=-2, axis2=-1) / k
+    return c
+
+
+def hurwitz_stable(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """For each matrix of a stack: (stable, certain). ``stable``: every eigenvalue has a
+    negative real part, by the Routh-Hurwitz criterion; ``certain``: no first-column entry
+    of the Routh array is within rounding of zero (elsewhere use the eigenvalues)."""
+    c = characteristic_polynomial(A)
+    bound = np.abs(c)
+    n = c.shape[-1] - 1
+    margin = _SAFETY * n * np.finfo(float).eps
+    width = n // 2 + 1
+    rows = [_padded(c[..., 0::2], width), _padded(c[..., 1::2], width)]
+    bounds = [_padded(bound[..., 0::2], width), _padded(bound[..., 1::2], width)]
+    stable = np.ones(c.shape[:-1], bool)
+    certain = np.ones(c.shape[:-1], bool)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for k in range(1, n + 1):  # rows 1..n of the array; row 0 starts with c_0 = 1
+            first, first_bound = rows[-1][..., 0], bounds[-1][..., 0]
+            certain &= np.isfinite(first) & (np.abs(first) > margin * first_bound)
+            stable &= first > 0.0
+            if k == n:
+                break
+            (above, row), (above_bound, row_bound) = rows[-2:], bounds[-2:]
+            ratio = above[..., :1] / row[..., :1]
+            following = above[..., 1:] - ratio * row[..., 1:]
+            following_bound = above_bound[..., 1:] + np.abs(ratio) * row_bound[..., 1:]
+            rows.append(_padded(following, width))
+            bounds.append(_padded(following_bound, width))
+    return stable & certain, certain
+
+
+def _padded(array: np.ndarray, width: int) -> np.ndarray:
+    """``array`` with zero columns appended up to ``width``."""
+    missing = width - array.shape[-1]
+    return np.concatenate([array, np.zeros(array.shape[:-1] + (missing,))], axis=-1)
