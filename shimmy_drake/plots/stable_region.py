@@ -31,6 +31,7 @@ def plot_stable_region(region: StableRegion, system: System, speed_index: int = 
     axis.legend(loc="upper left", fontsize="small")
     axis.set_xlabel(axis_label(region.x_key))
     axis.set_ylabel(axis_label(region.y_key))
+    method = "Routh-Hurwitz" if region.method == "routh_hurwitz" else "eigenvalues"
     axis.set_title(f"{system.name}\n{tyre_label(region.tyre)} tyre, "
-                   f"V = {region.speeds[speed_index]:g} m/s, stability by {region.method.replace("_", "-")}")
+                   f"V = {region.speeds[speed_index]:g} m/s, stability by {method}")
     return figure
