@@ -10,16 +10,15 @@ every entry of the first column of its Routh array is positive (Gantmacher vol. 
 sec. 6); thesis sec. 4.3 applies the same criterion to the straight tangent axle's quintic
 (eq. 4.39-4.44).
 
-Each first-column entry is compared with the rounding of the Routh array: the same
-recursion run on absolute values gives a magnitude m, and the first-order rounding error of
-an entry is at most about n u m (u = 1.1e-16; Higham, *Accuracy and Stability of Numerical
-Algorithms*, sec. 3.1). An entry below ``_SAFETY`` times that, or a non-finite one, leaves
-the flag *uncertain*: the caller decides those by the eigenvalues. The rounding of the
-recursion for the coefficients is not bounded here (its bound on |A| is pessimistic by many
-orders and costs as much as the recursion): the caller checks the flags next to every flag
-change by the eigenvalues, which catches it. Before the recursion A is balanced by one
-diagonal similarity (LAPACK's ``gebal`` on the entrywise largest |A| of the stack), which
-leaves the polynomial unchanged and its rounding smaller.
+Each first-column entry is compared with the rounding it carries: both recursions are
+followed by a magnitude m of the terms summed (the same recursions on absolute values, for
+the Routh array the errors of its divisor included), and the
+first-order rounding error of an entry is about n u m (u = 1.1e-16; Higham, *Accuracy and
+Stability of Numerical Algorithms*, sec. 3.1). An entry below ``_SAFETY`` times that, or a
+non-finite one, leaves the flag *uncertain*: the caller decides those by the eigenvalues.
+Before the recursion A is balanced by one diagonal similarity (LAPACK's ``gebal`` on the
+entrywise largest |A| of the stack), which leaves the polynomial unchanged and its rounding
+smaller.
 """
 
 import numpy as np
@@ -30,34 +29,43 @@ import scipy.linalg
 _SAFETY = 1.0e3
 
 
-def characteristic_polynomial(A: np.ndarray) -> np.ndarray:
-    """Coefficients [1, c_1, ..., c_n] of det(s I - A/scale) for a stack of matrices, A
-    balanced and divided by its largest entry."""
+def characteristic_polynomial(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Coefficients [1, c_1, ..., c_n] of det(s I - A / scale) for a stack of matrices, the
+    magnitude of the terms each was summed from (its rounding is about n u times that), and
+    the scale (the largest entry of A balanced); det(s I - A) has c_k scale^k.
+
+    The magnitudes are the same recursion on |A| and the magnitudes of the c_k; a bound
+    needs no more than a digit, so it runs in single precision, at half the cost."""
     A = np.asarray(A, dtype=float)
     n = A.shape[-1]
     _, (d, _) = scipy.linalg.matrix_balance(np.max(np.abs(A.reshape(-1, n, n)), axis=0),
                                             permute=False, separate=True)
     A = A * (d[None, :] / d[:, None])
-    scale = np.max(np.abs(A), axis=(-2, -1), keepdims=True)
-    A = A / np.where(scale > 0.0, scale, 1.0)
+    scale = np.max(np.abs(A), axis=(-2, -1))
+    scale = np.where(scale > 0.0, scale, 1.0)
+    A = A / scale[..., None, None]
+    absolute = np.abs(A).astype(np.float32)
     c = np.empty(A.shape[:-2] + (n + 1,))
-    c[..., 0] = 1.0
+    magnitude = np.empty(A.shape[:-2] + (n + 1,), np.float32)
+    c[..., 0] = magnitude[..., 0] = 1.0
     diagonal = np.arange(n)
     AM = np.zeros_like(A)
+    AM_magnitude = np.zeros_like(absolute)
     for k in range(1, n + 1):
-        M = AM
+        M, M_magnitude = AM, AM_magnitude
         M[..., diagonal, diagonal] += c[..., k - 1, None]
-        AM = A @ M
+        M_magnitude[..., diagonal, diagonal] += magnitude[..., k - 1, None]
+        AM, AM_magnitude = A @ M, absolute @ M_magnitude
         c[..., k] = -np.trace(AM, axis1=-2, axis2=-1) / k
-    return c
+        magnitude[..., k] = np.trace(AM_magnitude, axis1=-2, axis2=-1) / k
+    return c, magnitude.astype(float), scale
 
 
 def hurwitz_stable(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For each matrix of a stack: (stable, certain). ``stable``: every eigenvalue has a
     negative real part, by the Routh-Hurwitz criterion; ``certain``: no first-column entry
     of the Routh array is within rounding of zero (elsewhere use the eigenvalues)."""
-    c = characteristic_polynomial(A)
-    bound = np.abs(c)
+    c, bound, _ = characteristic_polynomial(A)
     n = c.shape[-1] - 1
     margin = _SAFETY * n * np.finfo(float).eps
     width = n // 2 + 1
@@ -75,7 +83,9 @@ def hurwitz_stable(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
             (above, row), (above_bound, row_bound) = rows[-2:], bounds[-2:]
             ratio = above[..., :1] / row[..., :1]
             following = above[..., 1:] - ratio * row[..., 1:]
-            following_bound = above_bound[..., 1:] + np.abs(ratio) * row_bound[..., 1:]
+            following_bound = (above_bound[..., 1:] + np.abs(ratio) * row_bound[..., 1:]
+                               + np.abs(ratio / row[..., :1]) * row_bound[..., :1]
+                               * np.abs(row[..., 1:]))
             rows.append(_padded(following, width))
             bounds.append(_padded(following_bound, width))
     return stable & certain, certain

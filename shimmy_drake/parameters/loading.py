@@ -15,8 +15,6 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
-from pydrake.common.yaml import yaml_dump, yaml_load_typed
-
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.parameters.castered import CasteredWheelSystem
 from shimmy_drake.parameters.front_axle import System
@@ -70,6 +68,8 @@ def load_system(system: str | Path = "passenger_car", overrides: Sequence[str] =
 def load_system_text(text: str, source: str, overrides: Sequence[str] = ()) -> Any:
     """:func:`load_system` of a file's text (``source`` names it in errors): what a study
     sends to its workers instead of a built system."""
+    from pydrake.common.yaml import yaml_load_typed  # here: the parser imports no Drake
+
     schema = schema_of_text(text)
     check_tree(text, schema, source)
     result = yaml_load_typed(schema=schema, data=text)
@@ -88,6 +88,8 @@ def schema_of_text(text: str) -> type:
 def apply_overrides(system: Any, overrides: Sequence[str]) -> Any:
     """Layer ``KEY=VALUE`` strings (``axle.caster_deg=3.5``) on top of a system with a second
     ``yaml_load_typed`` (Drake's pattern for command-line overrides)."""
+    from pydrake.common.yaml import yaml_dump, yaml_load_typed
+
     for item in overrides:
         key, sep, value = item.partition("=")
         if not sep:

@@ -13,8 +13,6 @@ import math
 import typing
 from typing import Any
 
-from pydrake.common.yaml import yaml_load
-
 from shimmy_drake.errors import ShimmyError
 
 
@@ -71,6 +69,8 @@ def _describe(field: dataclasses.Field) -> str:
 
 def check_tree(text: str, cls: type, source: str) -> None:
     """Check raw YAML text against the schema: unknown keys, missing keys, wrong types."""
+    from pydrake.common.yaml import yaml_load  # here: the parser imports no Drake
+
     try:
         tree = yaml_load(data=text) if text.strip() else {}
     except Exception as error:  # the YAML parser's own error, with its line number
