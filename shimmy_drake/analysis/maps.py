@@ -55,13 +55,13 @@ class StabilityMap:
         return self.max_real < 0.0
 
     def document(self) -> dict:
-        """The contract JSON of ``map --json``, its grids as numpy arrays (NaN: null) for
-        :func:`shimmy_drake.io.number_text.dumps`."""
+        """The contract JSON of ``map --json``: the axes exact, the results as numpy arrays
+        (NaN: null) for :func:`shimmy_drake.io.number_text.dumps`."""
         return {
             "tyre": self.tyre, "system": self.system_name,
-            "x": {"key": self.x_key, "values": self.x_values},
-            "y": {"key": self.y_key, "values": self.y_values},
-            "speeds": self.speeds, "max_real": self.max_real, "stable": self.stable,
+            "x": {"key": self.x_key, "values": self.x_values.tolist()},
+            "y": {"key": self.y_key, "values": self.y_values.tolist()},
+            "speeds": self.speeds.tolist(), "max_real": self.max_real, "stable": self.stable,
             "monotonic": self.monotonic, "amplitude_ratio": self.amplitude_ratio,
             "frequency_hz": self.frequency_hz,
         }

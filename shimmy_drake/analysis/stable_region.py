@@ -63,9 +63,9 @@ class StableRegion:
         """The JSON of ``map --stable-only --json``."""
         return {
             "tyre": self.tyre, "system": self.system_name,
-            "x": {"key": self.x_key, "values": self.x_values},
-            "y": {"key": self.y_key, "values": self.y_values},
-            "speeds": self.speeds, "stable": self.stable, "method": self.method,
+            "x": {"key": self.x_key, "values": self.x_values.tolist()},
+            "y": {"key": self.y_key, "values": self.y_values.tolist()},
+            "speeds": self.speeds.tolist(), "stable": self.stable, "method": self.method,
             "eigenvalue_points": self.eigenvalue_points, "refine": self.refine,
             "boundary": {"speed": self.boundary[:, 0], "y": self.boundary[:, 1],
                          "x": self.boundary[:, 2], "along": self.along.tolist()},

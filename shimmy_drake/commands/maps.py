@@ -115,7 +115,7 @@ def sweep_document(system: Any, tyre: str, key: str, tracks, speed: float) -> di
               for attribute in ("frequency_hz", "damping_ratio", "amplitude_ratio",
                                 "phase_deg")} for j in range(tracks.num_modes)]
     return {"system": system.name, "tyre": tyre, "speed": speed,
-            "param": {"key": key, "values": tracks.values}, "modes": modes}
+            "param": {"key": key, "values": tracks.values.tolist()}, "modes": modes}
 
 
 def write_sweep(tracks: dict, key: str, system: Any, speed: float, out: Path) -> list[Path]:

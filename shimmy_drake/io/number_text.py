@@ -3,9 +3,10 @@ per array, for JSON documents and CSV columns.
 
 Python's ``repr`` of a float prints the shortest string that reads back exactly, up to 17
 digits, and costs about as much per number as the eigenvalues of a 5 x 5 matrix. Maps print
-hundreds of thousands of numbers, so floats here are written with ``DIGITS`` significant
-digits, more than the results carry: eigenvalues of a state matrix are accurate to about
-n u ||A|| / |lambda| (a backward stable QR algorithm, u = 1.1e-16), far coarser than 1e-12.
+hundreds of thousands of numbers, so the floats of result arrays are written with
+``DIGITS`` significant digits, more than the results carry: eigenvalues of a state matrix
+are accurate to about n u ||A|| / |lambda| (a backward stable QR algorithm, u = 1.1e-16),
+far coarser than 1e-12. Inputs such as grid axes stay lists, written exactly by ``json``.
 """
 
 import json
