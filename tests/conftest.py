@@ -1,12 +1,17 @@
 """Shared fixtures: the built-in systems and their front axle models."""
 
 import math
+import os
 import sys
 from pathlib import Path
 
-import numpy as np
-import pytest
-from scipy.optimize import linear_sum_assignment
+# One OpenBLAS thread per pytest-xdist worker (pyproject.toml runs two): set before numpy is
+# imported here and inherited by the workers, which the controller starts after loading this.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from scipy.optimize import linear_sum_assignment  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).parent))
 
