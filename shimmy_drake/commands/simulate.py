@@ -1,10 +1,11 @@
 """The ``shimmy-drake simulate`` command: a transient of the front axle (or castered wheel),
 as JSON, or as a CSV table and PNG figures."""
 
+from __future__ import annotations
+
 import argparse
 from pathlib import Path
-
-import matplotlib.pyplot as plt
+from typing import TYPE_CHECKING
 
 from shimmy_drake.commands.common import (
     Command,
@@ -17,8 +18,9 @@ from shimmy_drake.commands.common import (
 )
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.io.output import save_figure, write_csv
-from shimmy_drake.nonlinear.simulation import Transient
-from shimmy_drake.plots.modes import plot_transient
+
+if TYPE_CHECKING:  # imported by run and write: the parser needs neither Drake nor matplotlib
+    from shimmy_drake.nonlinear.simulation import Transient
 
 
 def document(transient: Transient) -> dict:
@@ -40,6 +42,10 @@ def document(transient: Transient) -> dict:
 
 def write(transient: Transient, system, tyre: str, out: Path) -> list[Path]:
     """simulate.csv (time, states, rim force) and simulate.png."""
+    import matplotlib.pyplot as plt
+
+    from shimmy_drake.plots.modes import plot_transient
+
     out = Path(out)
     names = list(transient.states)
     rows = [[t, *(transient.states[n][k] for n in names), *transient.rim_force[:, k]]
