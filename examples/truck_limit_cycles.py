@@ -2,10 +2,12 @@
 straight tangent tyre with Fiala's saturating law (mu = 0.9, F_z = 3550 kg, sec. 5.1) and
 light axle damping, so that the linear axle turns unstable at a critical speed in range.
 
-    python examples/truck_limit_cycles.py [OUT_DIR]
+    python examples/truck_limit_cycles.py [OUT_DIR] [--quick]
 
 For each speed the axle runs from a small and from a large steering angle; the peaks of the
 last half second bracket the steady oscillation (a bifurcation diagram from simulation).
+``--quick`` (the test's) brackets two speeds, one below and one above the critical speed,
+over 6 s instead of four speeds over 12 s.
 """
 
 import sys
@@ -23,13 +25,13 @@ SETTINGS = ["tyre.slip_law=fiala", "tyre.vertical_load=34814", "tyre.friction_co
             "axle.lateral_damping=500", "axle.yaw_damping=10"]
 
 
-def main(out: Path) -> None:
+def main(out: Path, quick: bool = False) -> None:
     system = load_system("truck", SETTINGS)
     model = build_front_axle(system)
     critical = critical_speeds(model, np.linspace(1.0, 40.0, 40))
     print("critical speeds [m/s]:", [round(c.speed, 2) for c in critical])
-    speeds = [10.0, 16.0, 22.0, 30.0]
-    cycles = bifurcation(model, speeds, small=0.02, large=0.3, duration=12.0)
+    speeds = [10.0, 30.0] if quick else [10.0, 16.0, 22.0, 30.0]  # [m/s]
+    cycles = bifurcation(model, speeds, small=0.02, large=0.3, duration=6.0 if quick else 12.0)
     figure, axis = plt.subplots(figsize=(8, 5))
     axis.fill_between(speeds, [c.psi_from_below for c in cycles],
                       [c.psi_from_above for c in cycles], color="tab:blue", alpha=0.25,
@@ -51,4 +53,5 @@ def main(out: Path) -> None:
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1]) if len(sys.argv) > 1 else Path("shimmy-out"))
+    arguments = [a for a in sys.argv[1:] if a != "--quick"]
+    main(Path(arguments[0]) if arguments else Path("shimmy-out"), "--quick" in sys.argv[1:])

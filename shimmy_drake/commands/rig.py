@@ -1,20 +1,15 @@
 """The rig commands, ``shimmy-drake step`` and ``shimmy-drake bode``: responses of one or
 more tyre models, as JSON, or as PNG and CSV files."""
 
+from __future__ import annotations
+
 import argparse
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import matplotlib.pyplot as plt
 import numpy as np
 
-from shimmy_drake.analysis.rig_response import (
-    OUTPUTS,
-    FrequencyResponse,
-    StepResponse,
-    frequency_response,
-    step_response,
-)
 from shimmy_drake.commands.common import (
     Command,
     emit,
@@ -28,8 +23,10 @@ from shimmy_drake.commands.common import (
 )
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.io.output import save_figure, write_csv
-from shimmy_drake.parameters import System
-from shimmy_drake.plots.rig import plot_bode, plot_step_responses
+
+if TYPE_CHECKING:  # imported where used: the parser needs neither Drake nor matplotlib
+    from shimmy_drake.analysis.rig_response import FrequencyResponse, StepResponse
+    from shimmy_drake.parameters import System
 
 # Thesis speeds of the frequency responses: 25, 59 and 92 km/h (figs 3.7-3.9) [m/s].
 THESIS_BODE_SPEEDS = (25 / 3.6, 59 / 3.6, 92 / 3.6)
@@ -39,6 +36,8 @@ THESIS_STEP_SPEED = 0.05
 
 def step_document(response: StepResponse) -> dict:
     """The contract JSON of ``step --json``."""
+    from shimmy_drake.analysis.rig_response import OUTPUTS
+
     loads = {key: response.loads[i].tolist() for i, key in enumerate(OUTPUTS)}
     return {"tyre": response.tyre, "input": response.input, "speed": response.speed,
             "amplitude": response.amplitude,
@@ -48,6 +47,8 @@ def step_document(response: StepResponse) -> dict:
 
 def bode_document(response: FrequencyResponse) -> dict:
     """The contract JSON of ``bode --json``."""
+    from shimmy_drake.analysis.rig_response import OUTPUTS
+
     magnitude, phase = response.magnitude(), response.phase_deg()
     loads = {key: {"magnitude": magnitude[i].tolist(), "phase_deg": phase[i].tolist()}
              for i, key in enumerate(OUTPUTS)}
@@ -58,12 +59,18 @@ def bode_document(response: FrequencyResponse) -> dict:
 def step_responses(system: System, tyres: Sequence[str], input_name: str, *,
                    amplitude: float, speed: float, distance: float,
                    samples: int) -> list[StepResponse]:
+    from shimmy_drake.analysis.rig_response import step_response
+
     return [step_response(system, tyre, input_name, amplitude=amplitude, speed=speed,
                           distance=distance, samples=samples) for tyre in tyres]
 
 
 def write_steps(responses: list[StepResponse], system: System, out: Path) -> list[Path]:
     """step_<input>.png (all tyre models on one figure) and step_<input>.csv."""
+    import matplotlib.pyplot as plt
+
+    from shimmy_drake.plots.rig import plot_step_responses
+
     name = responses[0].input
     rows = [[r.tyre, s, *r.loads[:, i]] for r in responses for i, s in enumerate(r.distance)]
     paths = [write_csv(out / f"step_{name}.csv",
@@ -78,6 +85,8 @@ def bode_responses(system: System, tyres: Sequence[str], input_name: str, speed:
                    frequency_hz: np.ndarray) -> tuple[list[FrequencyResponse], object]:
     """Responses of each tyre model at one speed, and the exact-delay Von Schlippe one
     (None when Von Schlippe is not among ``tyres``)."""
+    from shimmy_drake.analysis.rig_response import frequency_response
+
     responses = [frequency_response(system, tyre, input_name, speed=speed,
                                     frequency_hz=frequency_hz) for tyre in tyres]
     exact = None
@@ -89,6 +98,11 @@ def bode_responses(system: System, tyres: Sequence[str], input_name: str, speed:
 
 def write_bode(by_speed: dict, system: System, out: Path) -> list[Path]:
     """bode_<input>_<km/h>kmh.png per speed and bode_<input>.csv for all."""
+    import matplotlib.pyplot as plt
+
+    from shimmy_drake.analysis.rig_response import OUTPUTS
+    from shimmy_drake.plots.rig import plot_bode
+
     paths, rows = [], []
     for speed, (responses, exact) in by_speed.items():
         name = responses[0].input
