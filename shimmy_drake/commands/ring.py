@@ -1,25 +1,23 @@
 """The ``shimmy-drake ring`` command: the flexible ring tyre's Campbell diagram, free response
 and transfer inertance (La Paglia et al. figs 5-7), as JSON or as PNG and CSV files."""
 
+from __future__ import annotations
+
 import argparse
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import matplotlib.pyplot as plt
 import numpy as np
 
-from shimmy_drake.analysis.ring_modes import Campbell, campbell
-from shimmy_drake.analysis.ring_response import (
-    FreeResponse,
-    Inertance,
-    free_response,
-    inertance,
-)
 from shimmy_drake.commands.common import Command, emit, output_options, parse_range, system_options
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.io.output import save_figure, write_csv
 from shimmy_drake.parameters.ring import FlexibleRingSystem
-from shimmy_drake.plots.ring import plot_campbell, plot_free_response, plot_inertance
+
+if TYPE_CHECKING:  # imported where used: the parser needs neither Drake nor matplotlib
+    from shimmy_drake.analysis.ring_modes import Campbell
+    from shimmy_drake.analysis.ring_response import FreeResponse, Inertance
 
 # Speeds of the Campbell diagram by default [rad/s]: rest to 100 rad/s (119 km/h at the
 # paper's 0.330 m rolling radius).
@@ -32,6 +30,8 @@ FREE_ORDER, FREE_AMPLITUDE, FREE_MAGNIFY = 3, 0.005, 6.0
 
 def write_campbell(diagram: Campbell, out: Path) -> list[Path]:
     """ring_campbell.csv (every speed and n, both frames) and ring_campbell.png."""
+    from shimmy_drake.plots.ring import plot_campbell
+
     forward_rotating, backward_rotating = diagram.rotating_frame()
     rows = [[speed, n, diagram.forward_hz[i, k], diagram.backward_hz[i, k],
              forward_rotating[i, k], backward_rotating[i, k]]
@@ -45,6 +45,8 @@ def write_campbell(diagram: Campbell, out: Path) -> list[Path]:
 
 def write_free_response(responses: Sequence[FreeResponse], out: Path) -> list[Path]:
     """ring_free_response.csv (w at every frame and angle) and ring_free_response.png."""
+    from shimmy_drake.plots.ring import plot_free_response
+
     rows = [[r.angular_speed, t, np.degrees(theta), r.radial[k, j]]
             for r in responses for k, t in enumerate(r.time)
             for j, theta in enumerate(r.angles)]
@@ -56,6 +58,8 @@ def write_free_response(responses: Sequence[FreeResponse], out: Path) -> list[Pa
 
 def write_inertance(curves: Sequence[Inertance], out: Path) -> list[Path]:
     """ring_inertance.csv (magnitude, phase, real and imaginary parts) and the PNG."""
+    from shimmy_drake.plots.ring import plot_inertance
+
     rows = [[c.angular_speed, f, abs(v), np.degrees(np.angle(v)), v.real, v.imag]
             for c in curves for f, v in zip(c.frequency_hz, c.values, strict=True)]
     paths = [write_csv(out / "ring_inertance.csv",
@@ -64,7 +68,9 @@ def write_inertance(curves: Sequence[Inertance], out: Path) -> list[Path]:
     return paths + [_save(plot_inertance(list(curves)), out / "ring_inertance.png")]
 
 
-def _save(figure: plt.Figure, path: Path) -> Path:
+def _save(figure, path: Path) -> Path:
+    import matplotlib.pyplot as plt
+
     save_figure(figure, path)
     plt.close(figure)
     return path
@@ -80,6 +86,9 @@ def ring_figures(system: FlexibleRingSystem, speeds: Sequence[float], out: Path,
     """All three figures with their tables: Campbell over ``speeds`` [rad/s] (truncated at
     ``harmonics``, default the smallest exact one), the free response, and the inertance at
     rest and at the system's Omega with the system's N."""
+    from shimmy_drake.analysis.ring_modes import campbell
+    from shimmy_drake.analysis.ring_response import free_response, inertance
+
     out = Path(out)
     paths = write_campbell(campbell(system, speeds, harmonics=harmonics), out)
     responses = [free_response(system, angular_speed=speed, order=FREE_ORDER,
@@ -122,6 +131,8 @@ def run(args: argparse.Namespace) -> int:
     if not args.campbell:
         return emit(args, None, lambda: ring_figures(system, speeds, args.out,
                                                      args.harmonics))
+    from shimmy_drake.analysis.ring_modes import campbell
+
     diagram = campbell(system, speeds, harmonics=args.harmonics)
     return emit(args, diagram.document, lambda: write_campbell(diagram, args.out))
 
