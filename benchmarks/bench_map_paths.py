@@ -9,9 +9,11 @@ For the passenger car's straight tangent caster x yaw stiffness map, in this pro
 - JSON: ``dumps(map.document())`` against the eigenvalue floor (``numpy.linalg.eigvals``
   on the stack of the size^2 matrices, one thread);
 - threads: the map on every available core against one thread (target >= 1.7x on 2 cores);
-- stable-only: ``stable_region`` on one thread against the floor (target <= 0.3x for the
-  straight tangent), and per tyre model the same ratio (the rule of when it pays), and the
-  extra cost of bisecting the boundary to 1e-3 of a grid step.
+- stable-only: the Routh-Hurwitz kernel alone against eigvals on the same stack, and the
+  whole ``stable_region`` (the state matrices' pieces from Drake, the kernel, the
+  eigenvalues next to the boundary) on one thread against the floor (target <= 0.3x for
+  the straight tangent), per tyre model (the rule of when it pays), and the extra cost of
+  bisecting the boundary to 1e-3 of a grid step.
 
 Times are the best of ``--repeat`` rounds, the candidates taking turns within a round.
 """
@@ -29,6 +31,7 @@ from timing import best, best_each  # noqa: E402
 from shimmy_drake import build_front_axle, load_system  # noqa: E402
 from shimmy_drake.analysis.maps import stability_map  # noqa: E402
 from shimmy_drake.analysis.parallel import available_cores  # noqa: E402
+from shimmy_drake.analysis.routh_hurwitz import hurwitz_stable  # noqa: E402
 from shimmy_drake.analysis.stable_region import stable_region  # noqa: E402
 from shimmy_drake.analysis.state_space import StateMatrixGrid  # noqa: E402
 from shimmy_drake.commands.maps import write_map  # noqa: E402
@@ -44,6 +47,13 @@ def axes(size: int, model) -> tuple:
 def floor(model, x, y, repeat: int) -> float:
     A = StateMatrixGrid(model).matrices([y, x])
     return best(lambda: np.linalg.eigvals(A), repeat)
+
+
+def kernel(model, x, y, repeat: int) -> tuple[float, float]:
+    """The eigenvalue floor and the Routh-Hurwitz kernel alone on the same stack."""
+    A = StateMatrixGrid(model).matrices([y, x])
+    return tuple(best_each([lambda: np.linalg.eigvals(A), lambda: hurwitz_stable(A)],
+                           repeat))
 
 
 def main() -> None:
@@ -65,6 +75,9 @@ def main() -> None:
     print(f"threads: {available_cores()} cores {every:.3f} s, speed-up {one / every:.2f}x "
           "(target >= 1.7 on 2 cores)")
     print(f"JSON: dumps {json_time:.3f} s, {json_time / eig_floor:.2f}x floor")
+    eigvals_time, kernel_time = kernel(model, x, y, args.repeat)
+    print(f"Routh-Hurwitz kernel alone (no pieces, no boundary check): {kernel_time:.3f} s = "
+          f"{kernel_time / eigvals_time:.2f}x eigvals {eigvals_time:.3f} s")
     for tyre in ("straight_tangent", "von_schlippe", "rigid_ring"):
         tyre_model = build_front_axle(system, tyre)
         size = args.size if tyre != "rigid_ring" else args.size // 3
