@@ -162,9 +162,11 @@ def test_limit_cycle_is_independent_of_the_start_and_vanishes_towards_the_critic
     model = build_front_axle(with_values(load_system("passenger_car"), SUPERCRITICAL))
     (critical,) = critical_speeds(model, np.linspace(5.0, 40.0, 36))
     assert critical.speed == pytest.approx(15.29, abs=0.05) and not critical.stable_above
-    fast = limit_cycle(model, 30.0, small=0.05, large=0.3, duration=4.0)
+    # Integrator accuracy 1e-4 (limit_cycle's default 1e-5): half the steps of RK3, and the
+    # peaks move by far less than the margins checked (spread 0.014, 0.21 < 0.26 rad).
+    fast = limit_cycle(model, 30.0, small=0.05, large=0.3, duration=4.0, accuracy=1e-4)
     assert fast.spread < 0.05  # from 0.05 and from 0.3 rad: the same oscillation
-    slower = limit_cycle(model, 22.0, small=0.05, large=0.3, duration=4.0)
+    slower = limit_cycle(model, 22.0, small=0.05, large=0.3, duration=4.0, accuracy=1e-4)
     assert slower.psi_from_above < fast.psi_from_below  # smaller nearer the critical speed
-    below = limit_cycle(model, 12.0, small=0.05, large=0.3, duration=3.0)
+    below = limit_cycle(model, 12.0, small=0.05, large=0.3, duration=3.0, accuracy=1e-4)
     assert below.psi_from_below < 0.05 and below.psi_from_above < 0.3 / 2  # both decay
