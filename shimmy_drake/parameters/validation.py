@@ -8,11 +8,10 @@ YAML loader's internals; :func:`check_value` checks one value against its rule.
 
 import dataclasses
 import enum
+import functools
 import math
 import typing
 from typing import Any
-
-from pydrake.common.yaml import yaml_load
 
 from shimmy_drake.errors import ShimmyError
 
@@ -52,7 +51,9 @@ class Rule(enum.Enum):
         }[self]
 
 
+@functools.cache
 def _hints(cls: type) -> dict[str, Any]:
+    """The field types of a schema class, resolved once (``with_values`` asks per value)."""
     return typing.get_type_hints(cls)
 
 
@@ -68,6 +69,8 @@ def _describe(field: dataclasses.Field) -> str:
 
 def check_tree(text: str, cls: type, source: str) -> None:
     """Check raw YAML text against the schema: unknown keys, missing keys, wrong types."""
+    from pydrake.common.yaml import yaml_load  # here: the parser imports no Drake
+
     try:
         tree = yaml_load(data=text) if text.strip() else {}
     except Exception as error:  # the YAML parser's own error, with its line number
