@@ -27,7 +27,7 @@ tyre:
   loaded_radius: 0.280           # R [m], table 3.1
   effective_radius: 0.300        # R_e [m], table 3.1
   half_contact_length: 4.88e-2   # a = sigma_c [m], table 3.1
-  relaxation_length: 0.4833      # sigma [m], sec. 3.1 text (eq. 2.43 gives 0.4974, see README)
+  relaxation_length: 0.4833      # sigma [m], sec. 3.1 (table 3.1 by eq. 2.43: 0.4832, README)
   cornering_stiffness: 6.70e4    # C_Falpha [N/rad], table 3.1
   pneumatic_trail: 3.00e-2       # t_p [m], table 3.1
   turn_slip_force_stiffness: 8.80e2    # C_cFphi [N s/rad], table 3.1

@@ -2,7 +2,7 @@
 # Source: J.W.L.H. Maas, "A Comparison of Dynamic Tyre Models for Vehicle Shimmy Stability
 # Analysis", MSc thesis, TU Eindhoven, 2009: tyre table 5.1, front axle table 5.2, V = 25 m/s
 # (sec. 5.2). The thesis gives no relaxation length for the truck tyre: it is derived from
-# the rigid ring stiffnesses by eq. 2.43-2.44.
+# the rigid ring stiffnesses by eq. 2.41-2.44: sigma = 0.4053 m (parameters/derived.py).
 name: Truck front axle (Maas 2009, tables 5.1 and 5.2)
 speed: 25.0                      # V [m/s], sec. 5.2
 

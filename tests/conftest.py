@@ -39,11 +39,14 @@ def symbols(system: System, *, rim_only: bool = False) -> AxleSymbols:
     tyre, rim, axle = system.tyre, system.rim, system.axle
     belt_share = 0.0 if rim_only else 1.0
     sigma = tyre.relaxation_length
-    if sigma is None:  # eq. 2.43-2.44, written out here
+    if sigma is None:  # eq. 2.41-2.44 as issue 14 derives them, written out here
         c_y_total = 1.0 / (1.0 / tyre.belt.lateral_stiffness
                            + 1.0 / tyre.contact_patch.lateral_stiffness
                            + tyre.loaded_radius**2 / tyre.belt.camber_stiffness)
-        sigma = tyre.half_contact_length + tyre.cornering_stiffness / c_y_total
+        c_psi_total = 1.0 / (1.0 / tyre.belt.yaw_stiffness
+                             + 1.0 / tyre.contact_patch.yaw_stiffness)
+        share = 1.0 - tyre.cornering_stiffness * tyre.pneumatic_trail / c_psi_total  # C/C_c
+        sigma = tyre.half_contact_length * share + tyre.cornering_stiffness / c_y_total
     return AxleSymbols(
         m_a=axle.mass, m_w=rim.mass + belt_share * tyre.belt.mass,
         I=rim.yaw_inertia + belt_share * tyre.belt.yaw_inertia,

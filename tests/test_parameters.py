@@ -78,7 +78,13 @@ def test_derived_stiffnesses_follow_eq_2_41_to_2_44():
     assert contact_cornering_stiffness(car) == pytest.approx(6.7e4 / (1 - 6.7e4 * 0.03 / c_psi))
     assert relaxation_length(car) == 0.4833  # given in the file (thesis sec. 3.1)
     derived = relaxation_length(with_values(car, {"tyre.relaxation_length": None}))
-    assert derived == pytest.approx(0.0488 + 6.7e4 / c_y, rel=1e-12)
+    # eq. 2.43 as issue 14 derives it: sigma = sigma_c C_Falpha / C_cFalpha + C_Falpha / c_y
+    assert derived == pytest.approx(0.0488 * (1 - 6.7e4 * 0.03 / c_psi) + 6.7e4 / c_y,
+                                    rel=1e-12)
+    assert derived == pytest.approx(0.4828, abs=5e-5)  # with eq. 2.42's C_cFalpha = 95 783
+    # with the thesis's C_cFalpha = 94 560 N/rad it is the stated 0.4833 m to 1e-4
+    assert 0.0488 * 6.7e4 / 94560 + 6.7e4 / c_y == pytest.approx(0.4833, abs=1.5e-4)
+    assert relaxation_length(load_system("truck")) == pytest.approx(0.4053, abs=5e-5)
 
 
 CASES = [

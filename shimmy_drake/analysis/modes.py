@@ -69,7 +69,7 @@ class ModalAnalysis:
     @property
     def monotonically_unstable(self) -> bool:
         """Unstable through a real eigenvalue: the wheel steers to one side (thesis sec. 4.5)."""
-        real = self.eigenvalues[np.abs(self.eigenvalues.imag) <= _real_floor(self.eigenvalues)]
+        real = self.eigenvalues[_is_real(self.eigenvalues)]
         return bool(real.size) and float(np.max(real.real)) > 0.0
 
     def suspension_modes(self) -> list[Mode]:
@@ -81,9 +81,10 @@ def _finite_or_none(value: float) -> float | None:
     return value if np.isfinite(value) else None
 
 
-def _real_floor(values: np.ndarray) -> float:
-    """|Im| at or below which an eigenvalue counts as real."""
-    return _REAL_TOLERANCE * max(1.0, float(np.max(np.abs(values))))
+def _is_real(values: np.ndarray) -> np.ndarray:
+    """Whether each eigenvalue counts as real: |Im| at most a tiny share of its own modulus
+    (not of the largest eigenvalue's, which would hide a 169 rad/s pair beside a -1e13 lag)."""
+    return np.abs(values.imag) <= _REAL_TOLERANCE * np.abs(values)
 
 
 def modal_analysis(a_matrix: np.ndarray, state_names: tuple[str, ...]) -> ModalAnalysis:
@@ -94,10 +95,9 @@ def modal_analysis(a_matrix: np.ndarray, state_names: tuple[str, ...]) -> ModalA
     suspension = [state_names.index(s) for s in SUSPENSION_STATES if s in state_names]
     psi_index = state_names.index("psi_a")
     y_index = state_names.index("y_a") if "y_a" in state_names else None
-    floor = _real_floor(values)
     modes = []
     for i, value in enumerate(values):
-        if value.imag <= floor:
+        if value.imag <= 0.0 or _is_real(value):
             continue
         weight = np.abs(left[:, i].conj() * right[:, i])
         vector = right[:, i]

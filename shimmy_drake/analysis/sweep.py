@@ -10,32 +10,53 @@ import scipy.optimize
 from shimmy_drake.analysis.linearize import state_matrix
 from shimmy_drake.analysis.modes import ModalAnalysis, Mode, modal_analysis
 from shimmy_drake.analysis.state_space import StateMatrixGrid
+from shimmy_drake.analysis.suspension import continued_suspension_modes
 from shimmy_drake.analysis.tracking import ModeTracks, modal_assurance, track_suspension_modes
 from shimmy_drake.diagrams import FrontAxleModel
+from shimmy_drake.parameters import with_values
 
 
 def modes_at(model: FrontAxleModel, speed: float | None = None,
              system=None) -> ModalAnalysis:
     """Modes of the model (Drake ``Linearize``) with the parameters of ``system`` (default:
-    as built), at ``speed`` [m/s] (default: the system's)."""
-    context = model.create_context(system)
+    as built), at ``speed`` [m/s] (default: the system's), the suspension modes by
+    continuity with the rigid-wheel axle
+    (:func:`~shimmy_drake.analysis.suspension.continued_suspension_modes`)."""
+    system = model.system if system is None else system
     if speed is not None:
-        model.set_speed(context, speed)
-    return modal_analysis(state_matrix(model, context), model.state_names)
+        system = with_values(system, {"speed": speed})
+    return continued_suspension_modes(model, _linear_modes(model, system), system)
+
+
+def _linear_modes(model: FrontAxleModel, system) -> ModalAnalysis:
+    """Modes of Drake's ``Linearize``, suspension modes by participation alone."""
+    return modal_analysis(state_matrix(model, model.create_context(system)), model.state_names)
 
 
 def parameter_sweep(model: FrontAxleModel, key: str, values: Sequence[float],
                     speed: float | None = None) -> tuple[list[ModalAnalysis], ModeTracks]:
     """Modes at each value of ``key`` (a parameter key or ``speed``), at ``speed`` (default:
-    the system's), and the suspension modes tracked from the first value."""
+    the system's), and the suspension modes of the first value (by continuity with the
+    rigid-wheel axle) tracked through the others, with intermediate points where a step is
+    ambiguous."""
     values = np.asarray(values, dtype=float)
-    axes = [(key, values)]
-    if speed is not None and key != "speed":
-        axes.insert(0, ("speed", np.array([speed])))
-    n = len(model.state_names)
-    A = StateMatrixGrid(model).matrices(axes).reshape(len(values), n, n)
-    analyses = [modal_analysis(a, model.state_names) for a in A]
-    return analyses, track_suspension_modes(values, analyses)
+    grid, names = StateMatrixGrid(model), model.state_names
+
+    def analyses_at(points: np.ndarray) -> list[ModalAnalysis]:
+        axes = [(key, points)]
+        if speed is not None and key != "speed":
+            axes.insert(0, ("speed", np.array([speed])))
+        A = grid.matrices(axes).reshape(len(points), len(names), len(names))
+        return [modal_analysis(a, names) for a in A]
+
+    analyses = analyses_at(values)
+    first = {key: values[0]} if speed is None or key == "speed" else {key: values[0],
+                                                                      "speed": speed}
+    analyses[0] = continued_suspension_modes(model, analyses[0],
+                                             with_values(model.system, first))
+    tracks = track_suspension_modes(values, analyses,
+                                    refine=lambda v: analyses_at(np.array([v]))[0])
+    return analyses, tracks
 
 
 def speed_sweep(model: FrontAxleModel, speeds: Sequence[float]) -> tuple[list, ModeTracks]:
@@ -60,7 +81,13 @@ def critical_speeds(model: FrontAxleModel, speeds: Sequence[float],
     (largest modal assurance with its eigenvector at the lower grid speed)."""
     speeds = np.asarray(speeds, dtype=float)
     if tracks is None:
-        _, tracks = speed_sweep(model, speeds)
+        _, tracks = speed_sweep(model, np.sort(speeds))
+    elif np.any(np.diff(speeds) < 0.0):  # the conclusions are those of ascending speeds
+        order = np.argsort(speeds)
+        tracks = dataclasses.replace(
+            tracks, values=tracks.values[order], damping_ratio=tracks.damping_ratio[order],
+            modes=[tracks.modes[i] for i in order])
+    speeds = np.sort(speeds)
     found = []
     for j in range(tracks.num_modes):
         zeta = tracks.damping_ratio[:, j]
@@ -76,5 +103,5 @@ def critical_speeds(model: FrontAxleModel, speeds: Sequence[float],
 
 def _continued(model: FrontAxleModel, speed: float, reference: Mode) -> Mode:
     """The mode at ``speed`` whose eigenvector is closest to ``reference``'s."""
-    modes = modes_at(model, speed).modes
+    modes = _linear_modes(model, with_values(model.system, {"speed": speed})).modes
     return max(modes, key=lambda m: modal_assurance(m.vector, reference.vector))

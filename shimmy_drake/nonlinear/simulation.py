@@ -3,8 +3,9 @@
 The diagram of :func:`~shimmy_drake.diagrams.build_front_axle` is simulated from an initial
 state given by state name (``psi_a=0.01``), optionally with a steering moment pulse on the
 steering joint. The response is sampled at fixed times; the growth rate and frequency of
-its dominant oscillation are fitted and set beside the linear eigenvalue of the least
-damped mode. A run that leaves the small-angle range stops with an error rather than
+its dominant oscillation are estimated from all logged states by the matrix pencil method
+(no starting guess; :mod:`~shimmy_drake.analysis.pencil`) and set beside the linear
+eigenvalue nearest to them. A run that leaves the small-angle range stops with an error rather than
 writing numbers that mean nothing.
 """
 
@@ -12,8 +13,8 @@ import dataclasses
 
 import numpy as np
 from pydrake.systems.analysis import ResetIntegratorFromFlags, Simulator
-from scipy.optimize import curve_fit
 
+from shimmy_drake.analysis.pencil import matrix_pencil
 from shimmy_drake.analysis.sweep import modes_at
 from shimmy_drake.diagrams import FrontAxleModel
 from shimmy_drake.errors import ShimmyError
@@ -93,48 +94,32 @@ def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float
                 "small-angle models; the axle is unstable here (see `shimmy-drake modes`): "
                 "shorten --duration or reduce --initial")
     states = dict(zip(model.state_names, history, strict=True))
-    candidates = [Oscillation(m.eigenvalue.real, m.frequency_hz)
-                  for m in modes_at(model, system=system).suspension_modes()]
-    fitted = fit_oscillation(times, states["psi_a"], candidates)
-    linear = None if fitted is None else min(
-        candidates, key=lambda c: abs(c.frequency_hz - fitted.frequency_hz))
+    fitted = fit_oscillation(times, history, steering)
+    linear = None
+    if fitted is not None:
+        fitted_value = complex(fitted.growth_rate, 2 * np.pi * fitted.frequency_hz)
+        nearest = min(modes_at(model, system=system).modes,
+                      key=lambda m: abs(m.eigenvalue - fitted_value))
+        linear = Oscillation(nearest.eigenvalue.real, nearest.frequency_hz)
     return Transient(times, states, forces, fitted, linear)
 
 
-def fit_oscillation(time: np.ndarray, signal: np.ndarray,
-                    guesses: list[Oscillation]) -> Oscillation | None:
-    """Fit a sum of damped cosines A_k exp(s_k t) cos(2 pi f_k t + phi_k), one per guess
-    (the linear suspension modes), plus an offset, to the last 60 % of ``signal``; the
-    oscillation that dominates there (largest amplitude at its end) is returned."""
-    if not guesses or not np.any(signal):
-        return None
-    keep = time >= 0.4 * time[-1]
-    t, y = time[keep] - time[keep][0], signal[keep]
-    count = len(guesses)
-    if t.size <= 2 * (4 * count + 1):  # too few samples for the fit
-        return None
+# The estimate uses the samples from this share of the run on: the fast tyre modes, which
+# a coarse sampling would alias, have died out by then.
+FIT_START = 0.4
 
-    def model(t, *p):
-        total = np.full_like(t, p[-1])
-        for k in range(count):
-            amplitude, rate, frequency, phase = p[4 * k:4 * k + 4]
-            with np.errstate(over="ignore", invalid="ignore"):  # wild trial rates
-                total += amplitude * np.exp(rate * t) * np.cos(
-                    2 * np.pi * frequency * t + phase)
-        return total
 
-    fits = []
-    for phase in np.linspace(-np.pi, np.pi, 4, endpoint=False):
-        start = [v for g in guesses
-                 for v in (np.max(np.abs(y)) / count, g.growth_rate, g.frequency_hz, phase)]
-        try:
-            fits.append(curve_fit(model, t, y, p0=[*start, 0.0], maxfev=40000)[0])
-        except RuntimeError:  # no convergence from this start
-            continue
-    if not fits:
+def fit_oscillation(time: np.ndarray, history: np.ndarray, steering: int) -> Oscillation | None:
+    """The oscillation that dominates the steering angle (row ``steering`` of ``history``,
+    states x samples) at the end of the run: the pole with Im > 0 of the largest final
+    amplitude in psi_a, from the matrix pencil of every state over the last 60 % of the run."""
+    keep = time >= FIT_START * time[-1]
+    if np.count_nonzero(keep) < 4 or not np.any(history[steering, keep]):
         return None
-    best = min(fits, key=lambda p: np.sum((model(t, *p) - y) ** 2))
-    components = [best[4 * k:4 * k + 4] for k in range(count)]
-    amplitude, rate, frequency, _ = max(
-        components, key=lambda c: abs(c[0]) * np.exp(c[1] * t[-1]))
-    return Oscillation(float(rate), float(abs(frequency)))
+    poles = matrix_pencil(time[keep], history[:, keep], order=len(history))
+    oscillatory = np.flatnonzero(poles.values.imag > 0.0)
+    if not oscillatory.size:
+        return None
+    best = oscillatory[np.argmax(poles.final_amplitude[oscillatory, steering])]
+    value = poles.values[best]
+    return Oscillation(float(value.real), float(value.imag / (2 * np.pi)))

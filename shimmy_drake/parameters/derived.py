@@ -80,12 +80,30 @@ def contact_cornering_stiffness(system: System) -> float:
 def relaxation_length(system: System) -> float:
     """Relaxation length sigma [m] of the straight tangent and Von Schlippe models.
 
-    The file's ``tyre.relaxation_length`` when given; otherwise eq. 2.43,
-    sigma = sigma_c + C_Falpha / c_y,total, with sigma_c = a (the contact patch relaxation
-    length) and c_y,total from eq. 2.44. (Eq. 2.43 writes the second term with C_cFalpha and
-    the yaw compliance; by eq. 2.42 the two forms are equal.)
+    The file's ``tyre.relaxation_length`` when given; otherwise eq. 2.43 as the thesis used
+    it: the relaxation length of the rigid ring seen from the rim at low speed. A massless
+    ring: the contact patch (relaxation length sigma_c = a, eq. 2.24-2.25; force
+    F = C_cFalpha alpha', aligning moment -t_p F) sits behind the quasi-static lateral
+    compliance 1/c_y,total (eq. 2.44) and yaw compliance 1/c_psi,total (eq. 2.41). Over the
+    travelled distance s, with alpha_rim the rim's slip angle, the patch yaws by
+    -t_p F / c_psi and moves laterally by F / c_y relative to the rim, so its slip is
+    alpha_c = alpha_rim - t_p F / c_psi - d(F / c_y)/ds, and sigma_c d(alpha')/ds + alpha'
+    = alpha_c becomes::
+
+        (sigma_c + C_cFalpha / c_y) d(alpha')/ds + (1 + k) alpha' = alpha_rim,
+        k = C_cFalpha t_p / c_psi,total,
+
+    a first-order lag with C_Falpha = C_cFalpha / (1 + k) (that is eq. 2.42) and
+
+        sigma = (sigma_c + C_cFalpha / c_y) / (1 + k)
+              = sigma_c C_Falpha / C_cFalpha + C_Falpha / c_y,total.
+
+    Table 3.1 gives 0.4828 m with eq. 2.42's C_cFalpha = 95 783 N/rad and 0.4832 m with the
+    thesis's 94 560 N/rad, where the thesis states 0.4833 m; tables 5.1-5.2 give 0.4053 m.
     """
     tyre = system.tyre
     if tyre.relaxation_length is not None:
         return tyre.relaxation_length
-    return tyre.half_contact_length + tyre.cornering_stiffness / total_lateral_stiffness(system)
+    C = tyre.cornering_stiffness
+    return (tyre.half_contact_length * C / contact_cornering_stiffness(system)
+            + C / total_lateral_stiffness(system))
