@@ -96,13 +96,18 @@ class CharacteristicMatrix:
         return s if self.residual(s) < ACCEPTED_RESIDUAL else None
 
 
+def check_exact_delay(system, tyre: str) -> None:
+    """The exact delay is for the Von Schlippe tyre on a front axle."""
+    if tyre != "von_schlippe" or not isinstance(system, System):
+        raise ShimmyError(f"--delay exact --tyre {tyre}: the exact delay is for --tyre "
+                          "von_schlippe on a front axle system (e.g. passenger_car, truck)")
+
+
 def exact_delay_roots(model: FrontAxleModel, pade: ModalAnalysis,
                       system: System | None = None) -> list[ExactRoot]:
     """The exact-delay root continuing each Pade root (Im >= 0) of ``pade``, the modal
     analysis of ``model`` with the parameters of ``system`` (default: the model's)."""
-    if model.tyre_name != "von_schlippe" or not isinstance(model.system, System):
-        raise ShimmyError("--delay exact is for --tyre von_schlippe on a front axle system "
-                          "(e.g. passenger_car, truck)")
+    check_exact_delay(model.system, model.tyre_name)
     system = model.system if system is None else system
     D = CharacteristicMatrix(model, system)
     kinds = {m.eigenvalue: m.kind for m in pade.modes}
@@ -117,9 +122,9 @@ def exact_delay_roots(model: FrontAxleModel, pade: ModalAnalysis,
         if abs(exact.imag) <= 1e-9 * abs(exact):
             exact = complex(exact.real, 0.0)
         ratio = _null_ratio(D(exact))
+        phase = float(np.degrees(np.angle(ratio))) if np.isfinite(ratio) else float("nan")
         roots.append(ExactRoot(kinds.get(value, "real"), complex(value), exact,
-                               D.residual(exact), abs(ratio),
-                               float(np.degrees(np.angle(ratio)))))
+                               D.residual(exact), abs(ratio), phase))
     return roots
 
 
@@ -127,4 +132,4 @@ def _null_ratio(D: np.ndarray) -> complex:
     """psi_a / y_a of the null vector of the (numerically singular) 2 x 2 matrix D."""
     _, _, vh = np.linalg.svd(D)
     y, psi = vh[-1].conj()
-    return psi / y if abs(y) > 1e-12 * abs(psi) else complex(np.inf)
+    return psi / y if abs(y) > 1e-12 * abs(psi) else complex(np.nan, np.nan)

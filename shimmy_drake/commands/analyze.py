@@ -44,20 +44,29 @@ class TyreResult:
     tracks: ModeTracks
     critical: list[CriticalSpeed]
     stability: StabilityMap
+    # Over the sweep: stable at every speed, and the least damped mode's damping ratio [-]
+    # at the lowest and the highest speed (None without an oscillatory mode).
+    stable: list[bool]
+    end_damping: tuple[float | None, float | None]
 
 
 def analyze(system: System, out: Path, tyres: Sequence[str],
             speeds: Sequence[float] = DEFAULT_SPEEDS) -> list[Path]:
-    """Run the analysis for each tyre model; returns the paths written under ``out``."""
+    """Run the analysis for each tyre model; returns the paths written under ``out``.
+
+    The speeds are taken in ascending order whatever their order in ``speeds``."""
+    speeds = np.sort(np.asarray(speeds, dtype=float))
     caster = ("axle.caster_deg", np.linspace(-20.0, 20.0, MAP_POINTS))
     yaw = ("axle.yaw_stiffness", np.linspace(0.0, 2.0 * system.axle.yaw_stiffness, MAP_POINTS))
     results = {}
     for tyre in tyres:
         model = build_front_axle(system, tyre)
-        _, tracks = speed_sweep(model, speeds)
+        analyses, tracks = speed_sweep(model, speeds)
         results[tyre] = TyreResult(modes_at(model), tracks,
                                    critical_speeds(model, speeds, tracks),
-                                   stability_map(model, caster, yaw))
+                                   stability_map(model, caster, yaw),
+                                   [a.stable for a in analyses],
+                                   (_least_damping(analyses[0]), _least_damping(analyses[-1])))
     out = Path(out)
     paths = [
         _write_modes_csv(out / "modes.csv", results),
@@ -73,6 +82,29 @@ def analyze(system: System, out: Path, tyres: Sequence[str],
               for t, r in results.items()]
     paths.append(write_text(out / "report.md", _report(system, results, speeds)))
     return paths
+
+
+def _least_damping(analysis: ModalAnalysis) -> float | None:
+    """Damping ratio [-] of the least damped oscillatory mode."""
+    return min((m.damping_ratio for m in analysis.modes), default=None)
+
+
+def _critical_text(result: TyreResult, speeds: Sequence[float]) -> str:
+    """The critical speeds of one tyre model, or what holds over the whole range."""
+    found = ", ".join(f"{c.speed:.3f} m/s (mode {c.mode}, {c.frequency_hz:.2f} Hz, "
+                      f"{'stable' if c.stable_above else 'unstable'} above)"
+                      for c in result.critical)
+    if all(result.stable):
+        whole = "stable over the whole range"
+    elif not any(result.stable):
+        whole = "unstable over the whole range"
+    else:
+        whole = "" if found else "stability changes through a tyre mode or a real eigenvalue"
+    low, high = result.end_damping
+    ends = ", ".join(f"{zeta:.4f} at {speed:g} m/s" for zeta, speed in
+                     ((low, speeds[0]), (high, speeds[-1])) if zeta is not None)
+    text = "; ".join(part for part in (found or "none", whole) if part)
+    return f"{text} (least damped mode: damping ratio {ends})" if ends else text
 
 
 def _save(figure, path: Path) -> Path:
@@ -135,10 +167,7 @@ def _report(system: System, results: dict[str, TyreResult], speeds: Sequence[flo
               "Speeds where the damping of a tracked suspension mode crosses zero "
               "(refined by Brent's method on the continued mode).", ""]
     for tyre, result in results.items():
-        found = ", ".join(f"{c.speed:.3f} m/s (mode {c.mode}, {c.frequency_hz:.2f} Hz, "
-                          f"{'stable' if c.stable_above else 'unstable'} above)"
-                          for c in result.critical) or "none"
-        lines.append(f"- {tyre_label(tyre)}: {found}")
+        lines.append(f"- {tyre_label(tyre)}: {_critical_text(result, speeds)}")
     lines += ["", "## Figures", "", "![suspension modes against speed](speed_sweep.png)", "",
               "![eigenvalues at the nominal speed](eigenvalues.png)", "",
               "Caster x yaw stiffness at the nominal speed (grey: unstable):", "",

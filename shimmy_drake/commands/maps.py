@@ -43,7 +43,10 @@ def parse_axis(text: str, option: str, system: System) -> tuple[str, np.ndarray]
         raise ShimmyError(f"{option} '{text}': expected KEY=START:STOP:N with N >= 2, "
                           "e.g. axle.caster_deg=-20:20:201") from error
     key = key.strip()
-    field_of(key, option, type(system))
+    if field_of(key, option, type(system)).type not in (float, float | None):
+        raise ShimmyError(f"{option} '{text}': key '{key}' fixes the model's structure (its "
+                          "states or its slip law) when the diagram is built, so it cannot be "
+                          f"swept; compare its values by separate runs with --set {key}=VALUE")
     for value in (start, stop):  # the rule holds at both ends, so everywhere between
         with_values(system, {key: value}, source=f"{option} {text}")
     return key, np.linspace(start, stop, count)
