@@ -104,19 +104,15 @@ def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float
     return Transient(times, states, forces, fitted, linear)
 
 
-# The estimate uses the samples from this share of the run on: the fast tyre modes, which
-# a coarse sampling would alias, have died out by then.
-FIT_START = 0.4
-
-
 def fit_oscillation(time: np.ndarray, history: np.ndarray, steering: int) -> Oscillation | None:
     """The oscillation that dominates the steering angle (row ``steering`` of ``history``,
     states x samples) at the end of the run: the pole with Im > 0 of the largest final
-    amplitude in psi_a, from the matrix pencil of every state over the last 60 % of the run."""
-    keep = time >= FIT_START * time[-1]
-    if np.count_nonzero(keep) < 4 or not np.any(history[steering, keep]):
+    amplitude in psi_a, from the matrix pencil of every state over the whole run (the
+    early samples are the largest, and the most accurate ones relative to the integrator's
+    error control)."""
+    if time.size < 4 or not np.any(history[steering]):
         return None
-    poles = matrix_pencil(time[keep], history[:, keep], order=len(history))
+    poles = matrix_pencil(time, history, order=len(history))
     oscillatory = np.flatnonzero(poles.values.imag > 0.0)
     if not oscillatory.size:
         return None
