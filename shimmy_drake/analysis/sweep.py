@@ -84,9 +84,10 @@ def critical_speeds(model: FrontAxleModel, speeds: Sequence[float],
         _, tracks = speed_sweep(model, np.sort(speeds))
     elif np.any(np.diff(speeds) < 0.0):  # the conclusions are those of ascending speeds
         order = np.argsort(speeds)
-        tracks = dataclasses.replace(
-            tracks, values=tracks.values[order], damping_ratio=tracks.damping_ratio[order],
-            modes=[tracks.modes[i] for i in order])
+        arrays = ("values", "eigenvalue", "frequency_hz", "damping_ratio", "amplitude_ratio",
+                  "phase_deg")
+        tracks = dataclasses.replace(tracks, modes=[tracks.modes[i] for i in order],
+                                     **{a: getattr(tracks, a)[order] for a in arrays})
     speeds = np.sort(speeds)
     found = []
     for j in range(tracks.num_modes):
