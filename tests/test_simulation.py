@@ -34,7 +34,7 @@ def test_small_amplitude_simulation_follows_the_linearization(system_name, tyre)
 
 
 def test_fitted_growth_rate_and_frequency_match_the_linear_mode():
-    model = build_front_axle(load_system("truck"), "straight_tangent")  # unstable, 17.05 Hz
+    model = build_front_axle(load_system("truck"), "straight_tangent")  # unstable, 17.09 Hz
     transient = simulate(model, duration=1.0, initial={"psi_a": 1e-3})
     assert transient.fitted.frequency_hz == pytest.approx(transient.linear.frequency_hz,
                                                           rel=1e-3)
