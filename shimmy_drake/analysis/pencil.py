@@ -45,7 +45,8 @@ def matrix_pencil(time: np.ndarray, signals: np.ndarray, order: int,
     u, singular, vh = u[:, :rank], singular[:rank], vh[:rank]
     z = np.linalg.eigvals(u.conj().T @ y1 @ vh.conj().T / singular).astype(complex)
     dt = time[1] - time[0]
-    values = np.log(z) / dt
+    with np.errstate(divide="ignore"):  # z = 0: a mode gone within one sample, -inf 1/s
+        values = np.log(z) / dt
     powers = z[None, :] ** np.arange(samples)[:, None]
     amplitude, *_ = np.linalg.lstsq(powers, x.T.astype(complex), rcond=None)
     final = np.zeros((rank, len(signals)))
