@@ -9,8 +9,10 @@ command line start fast):
 
 - parameters: :func:`load_system`, :func:`with_values`, :class:`System`,
   :class:`CasteredWheelSystem`, :class:`ShimmyError`;
-- diagrams: :func:`build_front_axle`, :class:`FrontAxleModel`;
-- linear analysis: :func:`state_matrix`, :func:`modal_analysis`, :func:`modes_at`,
+- diagrams: :func:`build_front_axle`, :class:`FrontAxleModel`; your own tyre model:
+  :class:`TyreSystem`;
+- linear analysis: :func:`linearize` (the named (A, B, C, D), :class:`LinearModel`),
+  :func:`state_matrix`, :func:`modal_analysis`, :func:`modes_at`,
   :class:`ModalAnalysis`, :class:`Mode`, :func:`speed_sweep`, :func:`parameter_sweep`,
   :func:`critical_speeds`, :func:`stability_map`, :class:`StabilityMap`;
 - simulation: :func:`simulate`, :class:`SteeringPulse`, :class:`Transient`.
@@ -29,7 +31,10 @@ _API: dict[str, tuple[str, str]] = {
     "CasteredWheelSystem": ("parameters", "a freely castered wheel on a test machine"),
     "ShimmyError": ("errors", "an error in the user's input: key, value and rule"),
     "build_front_axle": ("diagrams", "the Drake Diagram of a plant with a tyre model"),
+    "TyreSystem": ("tyres", "base class of a tyre model (ports, parameters, scalar types)"),
     "FrontAxleModel": ("diagrams", "a built diagram, its handles, parameter setters and state"),
+    "linearize": ("analysis.linear_model", "the named (A, B, C, D) of a model at one speed"),
+    "LinearModel": ("analysis.linear_model", "A, B, C, D with names, units, FRF, converters"),
     "state_matrix": ("analysis.linearize", "Drake's Linearize of a model: the state matrix A"),
     "modal_analysis": ("analysis.modes", "eigenvalues and modes of a state matrix"),
     "ModalAnalysis": ("analysis.modes", "eigenvalues, modes and stability of one A"),

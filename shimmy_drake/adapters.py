@@ -126,6 +126,8 @@ def SteeringMoments_(T):
             defaults[self.PARAMETERS.index("kingpin_friction_width")] = 1.0
             self.DeclareNumericParameter(BasicVector_[T](defaults))
             self._state = self.DeclareVectorInputPort("state", 2 * self._n)
+            # An applied steering moment [N m]; zero while the port is not connected.
+            self._moment = self.DeclareVectorInputPort("steering_moment", 1)
             self.DeclareVectorOutputPort("generalized_force", self._n, self._calc)
 
         def _construct_copy(self, other, converter=None):
@@ -141,12 +143,15 @@ def SteeringMoments_(T):
             moment, start, stop, friction, width, play, stiffness = (
                 context.get_numeric_parameter(0).CopyToVector().tolist())
             pulsing = start <= context.get_time() < stop
-            if not (pulsing or friction != 0.0 or play != 0.0):
+            applied = self._moment.HasValue(context)
+            if not (pulsing or applied or friction != 0.0 or play != 0.0):
                 output.SetZero()  # the common case: nothing acts, the state is not read
                 return
             x = self._state.Eval(context)
             angle, rate = x[self._index], x[self._n + self._index]
             total = 0.0 * angle + (moment if pulsing else 0.0)
+            if applied:
+                total = total + self._moment.Eval(context)[0]
             if friction != 0.0:
                 total = total - friction * np.tanh(rate / width)
             if play != 0.0:
@@ -161,3 +166,44 @@ def SteeringMoments_(T):
 
 
 SteeringMoments = SteeringMoments_[None]
+
+
+@TemplateSystem.define("ContactDisturbance_")
+def ContactDisturbance_(T):
+    class Impl(LeafSystem_[T]):
+        """The tyre's ``rim_force`` plus a lateral force F [N] at the contact centre.
+
+        F acts R below the wheel centre (R the loaded radius, a Context parameter; 0 for a
+        castered wheel), so it adds [F, R F, 0] to [F_y, M_x, M_z] (the same lever as the
+        tyre's own force, :func:`~shimmy_drake.tyres.interface.contact_load_on_rim`).
+        Inputs ``tyre_rim_force`` and ``lateral_force`` (zero while not connected); output
+        ``rim_force``, the whole load of the road on the rim.
+        """
+
+        def _construct(self, loaded_radius: float = 0.0, converter=None):
+            LeafSystem_[T].__init__(self, converter)
+            self._radius = float(loaded_radius)
+            self.DeclareNumericParameter(BasicVector_[T]([self._radius]))
+            self._tyre = self.DeclareVectorInputPort("tyre_rim_force", len(RIM_FORCE))
+            self._force = self.DeclareVectorInputPort("lateral_force", 1)
+            self.DeclareVectorOutputPort("rim_force", len(RIM_FORCE), self._calc)
+
+        def _construct_copy(self, other, converter=None):
+            Impl._construct(self, other._radius, converter=converter)
+
+        def set_loaded_radius(self, context, loaded_radius: float) -> None:
+            """Set R [m] in the Context."""
+            context.get_mutable_numeric_parameter(0)[0] = loaded_radius
+
+        def _calc(self, context, output):
+            lateral_force, roll_moment, yaw_moment = self._tyre.Eval(context).tolist()
+            if self._force.HasValue(context):
+                force = self._force.Eval(context)[0]
+                lateral_force = lateral_force + force
+                roll_moment = roll_moment + context.get_numeric_parameter(0)[0] * force
+            output.SetFromVector([lateral_force, roll_moment, yaw_moment])
+
+    return Impl
+
+
+ContactDisturbance = ContactDisturbance_[None]

@@ -12,6 +12,10 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "modes": ("modes", "eigenvalues and modes at one speed"),
     "map": ("maps", "stability map over two parameters"),
     "sweep": ("maps", "suspension modes tracked along one parameter"),
+    "linearize": ("linear", "the named linear model (A, B, C, D) at one speed: JSON, MATLAB "
+                            "or NPZ"),
+    "frf": ("linear", "frequency response of the steering angle to a steering moment and a "
+                      "lateral force, at several speeds"),
     "simulate": ("simulate", "transient response with Drake's Simulator"),
     "step": ("rig", "tyre rig: step responses (thesis figs 3.1-3.4)"),
     "bode": ("rig", "tyre rig: frequency responses (figs 3.6-3.11)"),

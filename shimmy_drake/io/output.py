@@ -58,3 +58,14 @@ def write_npz(path: Path, **arrays) -> Path:
     with _atomic_path(path) as temporary, open(temporary, "wb") as handle:
         np.savez(handle, **arrays)
     return path
+
+
+def write_mat(path: Path, **arrays) -> Path:
+    """Write arrays (numeric, or object arrays of strings as cell arrays) to a MATLAB
+    ``.mat`` file atomically; returns the path."""
+    from scipy.io import savemat
+
+    path = Path(path)
+    with _atomic_path(path) as temporary, open(temporary, "wb") as handle:
+        savemat(handle, arrays)
+    return path

@@ -1,4 +1,18 @@
-"""Tyre models as Drake ``LeafSystem``s with the shared ports of :mod:`.interface`."""
+"""Tyre models as Drake ``LeafSystem``s with the shared ports of :mod:`.interface`.
+
+Besides the built-in models, a tyre model is any :class:`TyreSystem` class: passed to
+:func:`~shimmy_drake.diagrams.build_front_axle` directly (``tyre=MyTyre``), or registered by
+another package under the entry point group ``shimmy_drake.tyres`` (its name is then a
+``--tyre`` choice)::
+
+    [project.entry-points."shimmy_drake.tyres"]
+    my_lag = "my_package.tyres:MyTyre"
+"""
+
+import re
+from importlib.metadata import entry_points
+
+from pydrake.systems.scalar_conversion import TemplateSystem
 
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.tyres.interface import RIM_FORCE, RIM_MOTION, TyreSystem
@@ -33,9 +47,18 @@ def tyre_names(system=None) -> list[str]:
     return list(_models_for(system))
 
 
+# Entry point group of tyre models registered by other packages.
+ENTRY_POINT_GROUP = "shimmy_drake.tyres"
+
+
+def registered_tyre_names() -> list[str]:
+    """Names of the tyre models other packages register (entry points, not yet imported)."""
+    return sorted(entry_points(group=ENTRY_POINT_GROUP).names)
+
+
 def all_tyre_names() -> list[str]:
-    """Every tyre model name, for the command line's choices."""
-    return list(TYRE_MODELS) + list(CASTERED_TYRE_MODELS)
+    """Every tyre model name, for the command line's choices (registered ones included)."""
+    return list(TYRE_MODELS) + list(CASTERED_TYRE_MODELS) + registered_tyre_names()
 
 
 def tyre_label(name: str) -> str:
@@ -43,19 +66,49 @@ def tyre_label(name: str) -> str:
     return name.replace("_", " ")
 
 
-def tyre_class(name: str, system=None) -> type:
-    """The tyre system class of a ``--tyre`` name, for ``system`` (default: a front axle)."""
+def tyre_class(tyre, system=None) -> type:
+    """The tyre system class of a ``--tyre`` name (built-in, or registered under
+    :data:`ENTRY_POINT_GROUP`) for ``system`` (default: a front axle), or ``tyre`` itself when
+    it is a :class:`TyreSystem` class or ``TemplateSystem``."""
+    if not isinstance(tyre, str):
+        return _checked(tyre, repr(tyre))
     models = _models_for(system)
-    if name not in models:
-        kind = "front axle" if models is TYRE_MODELS else "castered wheel"
-        raise ShimmyError(f"tyre model '{name}' is not one of a {kind} system: choose one of "
-                          f"{', '.join(models)}")
-    return models[name]
+    if tyre in models:
+        return models[tyre]
+    registered = entry_points(group=ENTRY_POINT_GROUP, name=tyre)
+    if registered:
+        entry = next(iter(registered))
+        return _checked(entry.load(), f"entry point {ENTRY_POINT_GROUP}:{tyre} = {entry.value}")
+    kind = "front axle" if models is TYRE_MODELS else "castered wheel"
+    raise ShimmyError(f"tyre model '{tyre}' is not one of a {kind} system: choose one of "
+                      f"{', '.join(list(models) + registered_tyre_names())}")
+
+
+def tyre_name_of(tyre) -> str:
+    """The name of a tyre model given by name or class: ``MyLagTyre`` -> ``my_lag``
+    (or the class's ``tyre_name`` attribute)."""
+    if isinstance(tyre, str):
+        return tyre
+    cls = tyre[None] if isinstance(tyre, TemplateSystem) else tyre
+    own = getattr(cls, "tyre_name", None)
+    if own:
+        return own
+    stem = cls.__name__.split("_\U0001d4e3")[0].rstrip("_")  # TemplateSystem: Name_[float]
+    return re.sub(r"(?<!^)(?=[A-Z])", "_", stem).lower().removesuffix("_tyre")
+
+
+def _checked(tyre, source: str) -> type:
+    cls = tyre[None] if isinstance(tyre, TemplateSystem) else tyre
+    if not (isinstance(cls, type) and issubclass(cls, TyreSystem)):
+        raise ShimmyError(f"{source}: a tyre model must be a subclass of "
+                          "shimmy_drake.tyres.TyreSystem (see its docstring)")
+    return cls
 
 
 __all__ = [
     "CASTERED_TYRE_MODELS", "PointContactTyre", "PointContactTyre_", "all_tyre_names",
     "RIM_FORCE", "RIM_MOTION", "TYRE_MODELS", "RigidRingTyre", "RigidRingTyre_",
-    "StraightTangentTyre", "StraightTangentTyre_", "TyreSystem", "VonSchlippeTyre",
-    "VonSchlippeTyre_", "tyre_class", "tyre_label", "tyre_names",
+    "ENTRY_POINT_GROUP", "StraightTangentTyre", "StraightTangentTyre_", "TyreSystem",
+    "VonSchlippeTyre", "VonSchlippeTyre_", "registered_tyre_names", "tyre_class",
+    "tyre_label", "tyre_name_of", "tyre_names",
 ]

@@ -99,13 +99,33 @@ def slip_law_of(system) -> SlipLaw:
 
 
 class TyreSystem:
-    """Mixin for tyre ``LeafSystem``s: declares the shared ports and the parameter vector.
+    """Base of every tyre model: the public protocol a tyre ``LeafSystem`` follows.
 
-    A subclass sets ``PARAMETERS`` (names of its Context parameters, in order), implements
-    ``parameter_values(system)`` (their values from a system file) and ``state_names``.
+    A tyre model is a ``TemplateSystem`` whose class derives from ``TyreSystem`` and
+    ``LeafSystem_[T]`` (see :mod:`shimmy_drake.tyres.straight_tangent`, or
+    ``examples/custom_tyre.py`` for a model written outside the package). It
+
+    - declares its ports, parameters and state by calling :meth:`declare_tyre_interface` in
+      ``_construct``: input ``rim_motion`` (:data:`RIM_MOTION`) and output ``rim_force``
+      (:data:`RIM_FORCE`), with the units and frames of the module docstring;
+    - sets ``PARAMETERS``, the names of its Context parameters in order (``speed``, the
+      forward speed V [m/s], among them: sweeps and ``set_speed`` change it), and
+      ``parameter_values(system)``, their values from a system file;
+    - sets ``state_names`` (and optionally ``state_units``, SI units of the states);
+    - sets ``rigid_wheel`` (True: the whole wheel, rim and belt, turns with the rim; False:
+      the model carries the belt itself, as the rigid ring);
+    - accepts ``_construct(self, parameters, slip_law=None, converter=None)`` and copies
+      itself in ``_construct_copy``, so that :meth:`from_system` and Drake's scalar
+      conversion work.
+
+    Scalar types: ``Linearize``, the modes and the maps convert the tyre to ``AutoDiffXd``,
+    so the template must instantiate for ``float`` and ``AutoDiffXd`` (write the equations
+    with arithmetic and ``np``/``pydrake.math`` functions, no ``float()`` and no branches on
+    state values); add ``Expression`` (the default ``T_list``) for symbolic use.
     """
 
     PARAMETERS: tuple[str, ...] = ()
+    rigid_wheel = True
 
     @staticmethod
     def parameter_values(system: System) -> list[float]:
@@ -122,10 +142,14 @@ class TyreSystem:
                 "(C_cFalpha, eq. 2.42), so use straight_tangent or von_schlippe with it")
         return cls(cls.parameter_values(system), slip_law=law)
 
-    def _declare_tyre_interface(
+    def declare_tyre_interface(
         self: LeafSystem_, T: type, defaults: Sequence[float], num_states: int,
         calc_rim_force: Callable, feedthrough: bool = False,
     ) -> None:
+        """Declare the parameter vector (``defaults``, one per name of ``PARAMETERS``),
+        the ``rim_motion`` input, ``num_states`` continuous states and the ``rim_force``
+        output computed by ``calc_rim_force(context, output)``; ``feedthrough``: the force
+        depends on the rim motion directly (not only through the state)."""
         if len(defaults) != len(self.PARAMETERS):
             raise ValueError(f"expected {len(self.PARAMETERS)} parameters, got {len(defaults)}")
         self._defaults = np.asarray(defaults, dtype=float)
@@ -161,3 +185,25 @@ class TyreSystem:
     def set_speed(self, context, speed: float) -> None:
         """Set the forward speed V [m/s] in the Context."""
         context.get_mutable_numeric_parameter(0)[self.PARAMETERS.index("speed")] = speed
+
+
+# SI units of the built-in tyre models' states (a tyre model may set ``state_units``).
+STATE_UNITS = {
+    "alpha_prime": "rad", "alpha_prime_t": "rad",  # slip angles (eq. 2.13, 2.24-2.26)
+    "phi_prime_c": "1/m", "phi_prime_F2": "1/m", "phi_prime_1": "1/m",  # turn slip (2.31-2.35)
+    "phi_prime_2": "1/m",
+    "z": "m", "dz": "m/s", "ddz": "m/s^2",  # Pade state of the string (eq. 2.17)
+    "y_b": "m", "psi_b": "rad", "gamma_b": "rad", "y_c": "m", "psi_c": "rad",  # rigid ring
+    "dy_b": "m/s", "dpsi_b": "rad/s", "dgamma_b": "rad/s", "dy_c": "m/s", "dpsi_c": "rad/s",
+    "Delta": "m", "psi_t": "rad",  # point contact (Collins eq. 3-6)
+}
+
+
+def state_units(tyre) -> tuple[str, ...]:
+    """Units of a tyre model's states: its ``state_units`` when it has them, else by name
+    (``d{k}z`` of a high Pade order in m/s^k; '-' for a name not known)."""
+    own = getattr(tyre, "state_units", None)
+    if own is not None:
+        return tuple(own)
+    return tuple(STATE_UNITS.get(name, f"m/s^{name[1:-1]}" if name[1:-1].isdigit() else "-")
+                 for name in tyre.state_names)

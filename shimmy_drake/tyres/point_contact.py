@@ -47,7 +47,7 @@ def PointContactTyre_(T):
             LeafSystem_[T].__init__(self, converter)
             self._lag = bool(lag)
             self.state_names = ("Delta", "psi_t") if self._lag else ("Delta",)
-            self._declare_tyre_interface(T, parameters, len(self.state_names),
+            self.declare_tyre_interface(T, parameters, len(self.state_names),
                                          self._calc_rim_force, feedthrough=True)
 
         def _construct_copy(self, other, converter=None):

@@ -79,7 +79,7 @@ def RigidRingTyre_(T):
         def _construct(self, parameters=None, slip_law=None, converter=None):
             LeafSystem_[T].__init__(self, converter)
             self.slip_law = slip_law or SlipLaw()
-            self._declare_tyre_interface(T, parameters, len(self.state_names),
+            self.declare_tyre_interface(T, parameters, len(self.state_names),
                                          self._calc_rim_force, feedthrough=True)
 
         def _construct_copy(self, other, converter=None):

@@ -37,7 +37,7 @@ def StraightTangentTyre_(T):
         def _construct(self, parameters=None, slip_law=None, converter=None):
             LeafSystem_[T].__init__(self, converter)
             self.slip_law = slip_law or SlipLaw()
-            self._declare_tyre_interface(T, parameters, 1, self._calc_rim_force)
+            self.declare_tyre_interface(T, parameters, 1, self._calc_rim_force)
 
         def _construct_copy(self, other, converter=None):
             Impl._construct(self, other._defaults, other.slip_law, converter=converter)

@@ -75,7 +75,7 @@ def VonSchlippeTyre_(T):
             self._order = int(order)
             self.slip_law = slip_law or SlipLaw()
             self.state_names = string_state_names(self._order)
-            self._declare_tyre_interface(T, parameters, self._order + 1, self._calc_rim_force,
+            self.declare_tyre_interface(T, parameters, self._order + 1, self._calc_rim_force,
                                          feedthrough=True)
 
         def _construct_copy(self, other, converter=None):
