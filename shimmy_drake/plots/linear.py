@@ -133,7 +133,8 @@ def plot_frf(linear_models: list, frequency_hz: np.ndarray) -> plt.Figure:
                                      color=colour, label=label)
     for column, (name, unit) in enumerate(zip(first.inputs, first.input_units, strict=True)):
         axes[0, column].set_title(f"steering angle per {name.replace('_', ' ')}")
-        axes[0, column].set_ylabel(f"|psi_a / {name}| [rad/({unit})]")
+        per = unit if " " not in unit else f"({unit})"
+        axes[0, column].set_ylabel(f"|psi_a / {name}| [rad/{per}]")
         axes[1, column].set_ylabel("phase [deg]")
         axes[1, column].set_xlabel("frequency [Hz]")
         for row in range(2):
