@@ -12,6 +12,7 @@ With m_t = m_a + m_w and the wheel's yaw inertia I_wpsi (rim + belt):
 import math
 
 import numpy as np
+from scipy.optimize import brentq
 
 from shimmy_drake.parameters import System
 from shimmy_drake.parameters.derived import relaxation_length, steered_body
@@ -50,3 +51,21 @@ def r3(system: System, caster_rad: np.ndarray) -> np.ndarray:
 def moment_free_caster(system: System) -> float:
     """Caster [rad] with tan eps = -t_p / R (eq. 4.46)."""
     return math.atan(-system.tyre.pneumatic_trail / system.tyre.loaded_radius)
+
+
+def max_stable_caster(system: System) -> float | None:
+    """Caster eps_II [rad] where r2 and r3 meet, right of eps_I (eq. 4.46), i.e. the root of
+    eq. 4.48, I_wpsi = m_t cos^2 eps (R tan eps + t_p)(sigma + a - R tan eps): the largest
+    caster of the stable area (thesis fig. 4.4, 4.5); None when r3 stays above r2 up to
+    where sigma + a - R tan eps vanishes."""
+    R = system.tyre.loaded_radius
+    _, _, _, _, _, _, a, sigma = _terms(system)
+    low, high = moment_free_caster(system), min(math.atan((sigma + a) / R), 0.5 * math.pi)
+    grid = np.linspace(low, high, 2001)[1:-1]
+    gap = r3(system, grid) - r2(system, grid)
+    change = np.flatnonzero(np.sign(gap[:-1]) != np.sign(gap[1:]))
+    if change.size == 0:
+        return None
+    i = change[0]
+    return float(brentq(lambda e: float(r3(system, e) - r2(system, e)), grid[i], grid[i + 1],
+                        xtol=1e-14))

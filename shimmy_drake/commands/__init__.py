@@ -16,6 +16,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
                             "or NPZ"),
     "frf": ("linear", "frequency response of the steering angle to a steering moment and a "
                       "lateral force, at several speeds"),
+    "params": ("params", "every parameter with its symbol, unit, value and source, and the "
+                         "derived quantities"),
     "simulate": ("simulate", "transient response with Drake's Simulator"),
     "step": ("rig", "tyre rig: step responses (thesis figs 3.1-3.4)"),
     "bode": ("rig", "tyre rig: frequency responses (figs 3.6-3.11)"),

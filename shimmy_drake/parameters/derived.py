@@ -4,6 +4,7 @@ All of them are computed here and only here, from a :class:`~shimmy_drake.parame
 """
 
 import dataclasses
+import math
 
 from shimmy_drake.parameters.front_axle import System
 
@@ -89,3 +90,18 @@ def relaxation_length(system: System) -> float:
     if tyre.relaxation_length is not None:
         return tyre.relaxation_length
     return tyre.half_contact_length + tyre.cornering_stiffness / total_lateral_stiffness(system)
+
+
+def steering_axis_inertia(system: System, *, include_belt: bool = True) -> float:
+    """Moment of inertia of the steered body about the steering axis [kg m^2].
+
+    The axis is tilted by the caster eps in the wheel plane and passes N = q + n from the
+    centre of gravity horizontally (eq. 4.10), so N cos(eps) from it: the yaw and camber
+    inertias about the centre of gravity projected on the axis plus the parallel-axis term,
+    I_psi cos^2 eps + I_gamma sin^2 eps + m_w (N cos eps)^2 (the psi_a term of eq. 4.9).
+    """
+    body = steered_body(system, include_belt=include_belt)
+    eps = system.axle.caster
+    offset = (body.cg_offset + system.axle.steering_axis_offset) * math.cos(eps)
+    return (body.yaw_inertia * math.cos(eps) ** 2 + body.camber_inertia * math.sin(eps) ** 2
+            + body.mass * offset**2)
