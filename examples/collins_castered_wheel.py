@@ -23,7 +23,7 @@ from shimmy_drake.analysis.castered import (
 )
 from shimmy_drake.analysis.maps import stability_map
 from shimmy_drake.io.output import save_figure
-from shimmy_drake.plots.maps import plot_amplitude_ratio
+from shimmy_drake.plots.maps import design_point, plot_amplitude_ratio
 
 TRAIL = ("machine.trail", np.linspace(0.01, 0.6, 121))  # [m], 0.4-24 in.
 SPEED = ("speed", np.linspace(1.0, 60.0, 121))  # [m/s]
@@ -76,7 +76,8 @@ def figures_5_to_7(out: Path) -> None:
                                   "exact delay, eq. 20"),
              out / f"fig_5_stretched_string_{load}.png")
         point = stability_map(build_front_axle(system, "point_contact"), TRAIL, SPEED)
-        save(plot_amplitude_ratio(point, f"{system.name} (fig. 6)"),
+        save(plot_amplitude_ratio(point, f"{system.name} (fig. 6)",
+                                  design=design_point(system, point)),
              out / f"fig_6_point_contact_{load}.png")
         point_crossings = boundary_crossings(point.amplitude_ratio[0], point.frequency_hz[0],
                                              TRAIL[1], SPEED[1])

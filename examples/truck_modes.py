@@ -18,7 +18,12 @@ from shimmy_drake import build_front_axle, load_system, with_values
 from shimmy_drake.analysis.maps import least_damped_map, stability_map
 from shimmy_drake.analysis.sweep import parameter_sweep
 from shimmy_drake.io.output import save_figure
-from shimmy_drake.plots.maps import plot_least_damped, plot_mode_tracks, plot_unstable_areas
+from shimmy_drake.plots.maps import (
+    design_point,
+    plot_least_damped,
+    plot_mode_tracks,
+    plot_unstable_areas,
+)
 from shimmy_drake.tyres import tyre_names
 
 CASTER = ("axle.caster_deg", np.linspace(-20.0, 20.0, 121))
@@ -49,7 +54,8 @@ def main(out: Path) -> None:
             ("axle.yaw_stiffness", np.linspace(2.0e4, 2.5e5, 81)))
     for figure, tyre in zip(("5_8", "5_9", "5_10"), tyre_names(), strict=True):
         m = least_damped_map(build_front_axle(system, tyre), *grid)
-        save(plot_least_damped(m, system.name, tyre), out / f"fig_{figure}_{tyre}.png")
+        save(plot_least_damped(m, system.name, tyre, design_point(system, m)),
+             out / f"fig_{figure}_{tyre}.png")
     for figure, yaw in (("5_11", 1.30e5), ("5_12", 1.35e5)):  # fig. 5.12's caption: 1.35e4
         model = build_front_axle(with_values(system, {"axle.yaw_stiffness": yaw}), "rigid_ring")
         tracks = {"rigid_ring": parameter_sweep(model, *CASTER)[1]}

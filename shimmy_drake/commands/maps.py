@@ -25,7 +25,7 @@ from shimmy_drake.errors import ShimmyError
 from shimmy_drake.io.output import save_figure, write_csv, write_npz
 from shimmy_drake.io.progress import Progress
 from shimmy_drake.parameters import CasteredWheelSystem, System, field_of, with_values
-from shimmy_drake.plots.maps import plot_amplitude_ratio, plot_max_real
+from shimmy_drake.plots.maps import design_point, plot_amplitude_ratio, plot_max_real
 
 
 def parse_axis(text: str, option: str, system: System) -> tuple[str, np.ndarray]:
@@ -77,7 +77,8 @@ def write_map(m: StabilityMap, system: System, out: Path) -> list[Path]:
                             "monotonic", "amplitude_ratio", "frequency_hz"], rows))
     castered = isinstance(system, CasteredWheelSystem)
     for s, speed in enumerate(m.speeds):
-        figure = (plot_amplitude_ratio(m, system.name, s) if castered
+        figure = (plot_amplitude_ratio(m, system.name, s, design=design_point(system, m))
+                  if castered
                   else plot_max_real(m, system, s))
         paths.append(save_figure(figure, out / f"map_{m.tyre}_{speed:g}ms.png"))
         plt.close(figure)

@@ -9,23 +9,8 @@ import numpy as np  # noqa: E402
 from shimmy_drake.analysis.modes import ModalAnalysis  # noqa: E402
 from shimmy_drake.analysis.tracking import ModeTracks  # noqa: E402
 from shimmy_drake.parameters import axis_label  # noqa: E402
+from shimmy_drake.plots.modes import suspension_window  # noqa: E402
 from shimmy_drake.tyres import tyre_label  # noqa: E402
-
-# Margin around the suspension modes in the zoomed views, as a fraction of their span.
-_ZOOM_MARGIN = 0.25
-
-
-def suspension_window(eigenvalues: np.ndarray) -> tuple[tuple, tuple]:
-    """(real, imaginary/2 pi) limits [1/s, Hz] around complex ``eigenvalues`` (the
-    suspension modes), the imaginary axis always inside."""
-    values = eigenvalues[np.isfinite(eigenvalues)]
-    real = np.append(values.real, 0.0)
-    frequency = values.imag / (2 * np.pi)
-    width = max(np.ptp(real), 1.0)
-    height = max(np.ptp(frequency), 0.5)
-    return ((real.min() - _ZOOM_MARGIN * width, real.max() + _ZOOM_MARGIN * width),
-            (max(frequency.min() - _ZOOM_MARGIN * height, 0.0),
-             frequency.max() + _ZOOM_MARGIN * height))
 
 
 def plot_root_locus(sweeps: dict[str, tuple[list[ModalAnalysis], ModeTracks]], key: str,

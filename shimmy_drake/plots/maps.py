@@ -6,10 +6,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import TwoSlopeNorm  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
 from shimmy_drake.analysis import hurwitz  # noqa: E402
 from shimmy_drake.analysis.maps import StabilityMap  # noqa: E402
-from shimmy_drake.parameters import System, axis_label  # noqa: E402
+from shimmy_drake.parameters import System, axis_label, value_of  # noqa: E402
 from shimmy_drake.tyres import tyre_label  # noqa: E402
 
 CASTER, YAW = "axle.caster_deg", "axle.yaw_stiffness"
@@ -20,6 +21,32 @@ def _finish(axis, stability_map: StabilityMap) -> None:
     axis.set_ylabel(axis_label(stability_map.y_key))
 
 
+def design_point(system, m) -> tuple[float, float] | None:
+    """The system file's own (x, y) on map ``m`` (any map with ``x_key``, ``x_values``,
+    ``y_key``, ``y_values``), or None when it lies outside the map."""
+    point = (float(value_of(system, m.x_key)), float(value_of(system, m.y_key)))
+    inside = all(min(v) <= p <= max(v) for p, v in zip(point, (m.x_values, m.y_values),
+                                                         strict=True))
+    return point if inside else None
+
+
+def _mark_design(axis, point: tuple[float, float] | None) -> None:
+    if point is not None:
+        axis.plot(*point, marker="*", markersize=15, color="gold", markeredgecolor="black",
+                  linestyle="none", label="design point (system file)", zorder=5)
+
+
+def _at_speed(m, speed_index: int) -> str:
+    """``, V = ... m/s`` for a map at one speed; empty when speed is an axis."""
+    return "" if "speed" in (m.x_key, m.y_key) else f", V = {m.speeds[speed_index]:g} m/s"
+
+
+def _rounded_limit(value: float) -> float:
+    """The smallest of 1, 2, 2.5, 5 x 10^k at or above ``value`` (> 0)."""
+    scale = 10.0 ** np.floor(np.log10(value))
+    return next(step * scale for step in (1.0, 2.0, 2.5, 5.0, 10.0) if value <= step * scale)
+
+
 def plot_max_real(stability_map: StabilityMap, system: System, speed_index: int = 0):
     """Contour of the largest real part (fig. 4.7), the stability boundary in black, the
     monotonically unstable area hatched, and for the straight tangent model on caster x yaw
@@ -27,24 +54,29 @@ def plot_max_real(stability_map: StabilityMap, system: System, speed_index: int 
     m = stability_map
     figure, axis = plt.subplots(figsize=(9, 6.5))
     values = m.max_real[speed_index]
-    limit = float(np.nanpercentile(np.abs(values), 95)) or 1.0  # extremes saturate
+    # Extremes saturate; the colour scale ends at a round number.
+    limit = _rounded_limit(float(np.nanpercentile(np.abs(values), 95)) or 1.0)
     levels = np.linspace(-limit, limit, 41)
     filled = axis.contourf(m.x_values, m.y_values, np.clip(values, -limit, limit),
                            levels=levels, cmap="RdBu_r", norm=TwoSlopeNorm(0.0, -limit, limit))
-    figure.colorbar(filled, ax=axis, label="largest real part of the eigenvalues [1/s]")
-    axis.contour(m.x_values, m.y_values, values, levels=[0.0], colors="black", linewidths=2)
+    figure.colorbar(filled, ax=axis, label="largest real part of the eigenvalues [1/s]",
+                    ticks=MaxNLocator(nbins=8, steps=[1, 2, 2.5, 5, 10], symmetric=True))
+    if np.nanmin(values) < 0.0 < np.nanmax(values):
+        axis.contour(m.x_values, m.y_values, values, levels=[0.0], colors="black",
+                     linewidths=2)
+        axis.plot([], [], color="black", linewidth=2, label="stability boundary")
     if m.monotonic[speed_index].any():
         axis.contourf(m.x_values, m.y_values, m.monotonic[speed_index].astype(float),
                       levels=[0.5, 1.5], colors="none", hatches=["xx"])
+        axis.fill([], [], facecolor="none", hatch="xx", label="monotonically unstable")
     if m.tyre == "straight_tangent" and (m.x_key, m.y_key) == (CASTER, YAW) \
             and hurwitz.applies(system):
         _hurwitz_overlay(axis, m, system)
-    axis.plot([], [], color="black", linewidth=2, label="stability boundary")
-    axis.fill([], [], facecolor="none", hatch="xx", label="monotonically unstable")
+    _mark_design(axis, design_point(system, m))
     axis.legend(loc="upper left", fontsize="small")
     _finish(axis, m)
-    axis.set_title(f"{system.name}\n{tyre_label(m.tyre)} tyre, "
-                   f"V = {m.speeds[speed_index]:g} m/s (red: unstable, blue: stable)")
+    axis.set_title(f"{system.name}\n{tyre_label(m.tyre)} tyre{_at_speed(m, speed_index)} "
+                   "(red: unstable, blue: stable)")
     return figure
 
 
@@ -71,7 +103,7 @@ def plot_unstable_areas(maps: dict[str, StabilityMap], system: System, changed=N
                                 squeeze=False, sharex=True, sharey=True)
     axes = grid.reshape(len(speeds), len(tyres))  # [speed, tyre]
     for column, tyre in enumerate(tyres):
-        for row, speed in enumerate(speeds):
+        for row in range(len(speeds)):
             axis, m = axes[row, column], maps[tyre]
             axis.contourf(m.x_values, m.y_values, (~m.stable[row]).astype(float),
                           levels=[0.5, 1.5], colors=["0.7"])
@@ -81,7 +113,8 @@ def plot_unstable_areas(maps: dict[str, StabilityMap], system: System, changed=N
                               levels=[0.5, 1.5], colors="none", hatches=["///"])
                 axis.contour(c.x_values, c.y_values, c.max_real[row], levels=[0.0],
                              colors="black", linestyles="--", linewidths=1.2)
-            axis.set_title(f"{tyre_label(tyre)}, V = {speed:g} m/s")
+            _mark_design(axis, design_point(system, m))
+            axis.set_title(f"{tyre_label(tyre)}{_at_speed(m, row)}")
             _finish(axis, m)
     axes[0, 0].fill([], [], color="0.7", label="unstable")
     if changed is not None:
@@ -137,9 +170,10 @@ def _unwrapped_deg(phase: np.ndarray) -> np.ndarray:
     return result
 
 
-def plot_least_damped(m, system_name: str, tyre: str):
+def plot_least_damped(m, system_name: str, tyre: str, design=None):
     """Contours of the least damped suspension mode's frequency at 0.5 Hz intervals, and
-    the mode switches as thick lines (thesis figs 5.8-5.10)."""
+    the mode switches as thick lines (thesis figs 5.8-5.10); ``design`` = the system's
+    (x, y) (:func:`design_point`), marked."""
     figure, axis = plt.subplots(figsize=(9, 6.5))
     low = np.floor(np.nanmin(m.frequency_hz) * 2) / 2
     levels = np.arange(low, np.nanmax(m.frequency_hz) + 0.5, 0.5)
@@ -148,8 +182,11 @@ def plot_least_damped(m, system_name: str, tyre: str):
     axis.clabel(lines, fontsize=7, fmt="%.1f")
     axis.contour(m.x_values, m.y_values, m.which.astype(float), levels=[0.5], colors="black",
                  linewidths=3)
-    axis.plot([], [], color="black", linewidth=3, label="mode switch")
-    axis.legend(loc="upper left", fontsize="small")
+    if np.ptp(m.which):
+        axis.plot([], [], color="black", linewidth=3, label="mode switch")
+    _mark_design(axis, design)
+    if axis.get_legend_handles_labels()[0]:
+        axis.legend(loc="upper left", fontsize="small")
     axis.set_xlabel(axis_label(m.x_key))
     axis.set_ylabel(axis_label(m.y_key))
     axis.set_title(f"{system_name}\n{tyre_label(tyre)} tyre: frequency [Hz] of the least "
@@ -158,26 +195,39 @@ def plot_least_damped(m, system_name: str, tyre: str):
 
 
 def plot_amplitude_ratio(m: StabilityMap, system_name: str, speed_index: int = 0,
-                         boundary=None, label: str = ""):
+                         boundary=None, label: str = "", design=None):
     """Contours of the ratio of successive peaks |A_{m+1}/A_m| of the least damped
-    oscillation (Collins figs 5-6); the ratio 1 is the stability boundary, drawn thick.
-    ``boundary`` = (x, y) points of another boundary (e.g. the exact delay), dashed."""
+    oscillation (Collins figs 5-6). The grey unstable area is where that ratio exceeds 1,
+    drawn from the same field as the thick ratio-1 line, so that the two coincide; where a
+    real eigenvalue is positive (no oscillation grows, the wheel turns away) the area is
+    hatched. ``boundary`` = (x, y) points of another boundary (e.g. the exact delay);
+    ``design`` = the system's (x, y) (:func:`design_point`), marked."""
     figure, axis = plt.subplots(figsize=(8, 6.5))
     ratio = m.amplitude_ratio[speed_index]
+    growing = np.nanmax(ratio) > 1.0 if np.isfinite(ratio).any() else False
+    if growing:
+        axis.contourf(m.x_values, m.y_values, ratio, levels=[1.0, np.inf], colors=["0.85"])
+        axis.fill([], [], color="0.85", label="unstable: |A_m+1 / A_m| > 1")
+    monotonic = m.monotonic[speed_index]
+    if monotonic.any():
+        axis.contourf(m.x_values, m.y_values, monotonic.astype(float), levels=[0.5, 1.5],
+                      colors="none", hatches=["xx"])
+        axis.fill([], [], facecolor="none", hatch="xx", label="monotonically unstable")
     levels = [0.2, 0.4, 0.6, 0.8, 0.9, 1.1, 1.2]
     lines = axis.contour(m.x_values, m.y_values, ratio, levels=levels, colors="tab:blue",
                          linewidths=0.9)
     axis.clabel(lines, fontsize=7, fmt="%.1f")
-    axis.contour(m.x_values, m.y_values, ratio, levels=[1.0], colors="black", linewidths=2.5)
-    axis.contourf(m.x_values, m.y_values, (~m.stable[speed_index]).astype(float),
-                  levels=[0.5, 1.5], colors=["0.85"])
-    axis.plot([], [], color="black", linewidth=2.5, label="|A_m+1 / A_m| = 1 (boundary)")
-    axis.fill([], [], color="0.85", label="unstable")
+    if growing and np.nanmin(ratio) < 1.0:
+        axis.contour(m.x_values, m.y_values, ratio, levels=[1.0], colors="black",
+                     linewidths=2.5)
+        axis.plot([], [], color="black", linewidth=2.5, label="|A_m+1 / A_m| = 1 (boundary)")
     if boundary is not None:
         axis.plot(*boundary, "k.", markersize=4, label=label or "other boundary")
-    axis.legend(loc="upper right", fontsize="small")
+    _mark_design(axis, design)
+    if axis.get_legend_handles_labels()[0]:
+        axis.legend(loc="upper right", fontsize="small")
     axis.set_xlabel(axis_label(m.x_key))
     axis.set_ylabel(axis_label(m.y_key))
     axis.set_title(f"{system_name}\n{tyre_label(m.tyre)} tyre: amplitude ratio of successive "
-                   "peaks")
+                   f"peaks{_at_speed(m, speed_index)}")
     return figure

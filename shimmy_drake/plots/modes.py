@@ -35,54 +35,90 @@ def plot_speed_sweep(tracks: dict[str, ModeTracks], system_name: str) -> plt.Fig
     return figure
 
 
+# Margin around the suspension modes in the zoomed views, as a fraction of their span.
+_ZOOM_MARGIN = 0.25
+
+
+def suspension_window(eigenvalues: np.ndarray) -> tuple[tuple, tuple]:
+    """(real [1/s], imaginary / 2 pi [Hz]) limits around the complex ``eigenvalues`` of the
+    suspension modes, the imaginary axis always inside."""
+    values = eigenvalues[np.isfinite(eigenvalues)]
+    real = np.append(values.real, 0.0)
+    frequency = values.imag / (2 * np.pi)
+    width, height = max(np.ptp(real), 1.0), max(np.ptp(frequency), 0.5)
+    return ((real.min() - _ZOOM_MARGIN * width, real.max() + _ZOOM_MARGIN * width),
+            (max(frequency.min() - _ZOOM_MARGIN * height, 0.0),
+             frequency.max() + _ZOOM_MARGIN * height))
+
+
 def plot_eigenvalues(
     analyses: dict[str, ModalAnalysis], system_name: str, speed: float
 ) -> plt.Figure:
-    """Eigenvalues in the complex plane: real part [1/s] against frequency [Hz]."""
-    figure, axis = plt.subplots(figsize=(8, 5))
+    """Eigenvalues in the complex plane, real part [1/s] against frequency [Hz]: zoomed on
+    the suspension modes (left, each labelled) and all of them, the far tyre modes
+    included, with the zoomed window outlined (right)."""
+    figure, (near, far) = plt.subplots(1, 2, figsize=(14, 5.5),
+                                       gridspec_kw={"width_ratios": [3, 2]})
     for colour, (tyre, analysis) in zip(colours(), analyses.items(), strict=False):
         values = analysis.eigenvalues
-        axis.plot(values.real, values.imag / (2 * np.pi), "o", color=colour,
-                  label=f"{tyre_label(tyre)} ({'stable' if analysis.stable else 'unstable'})",
-                  markerfacecolor="none")
-    axis.axvline(0.0, color="black", linewidth=0.8)
-    axis.set_xlabel("real part [1/s]  (> 0: unstable)")
-    axis.set_ylabel("imaginary part / 2 pi [Hz]")
-    axis.set_title(f"{system_name}\neigenvalues at V = {speed:g} m/s")
-    axis.legend(fontsize="small")
-    axis.grid(True, alpha=0.3)
+        label = f"{tyre_label(tyre)} ({'stable' if analysis.stable else 'unstable'})"
+        for axis in (near, far):
+            axis.plot(values.real, values.imag / (2 * np.pi), "o", color=colour,
+                      label=label, markerfacecolor="none")
+        for j, mode in enumerate(analysis.suspension_modes()):
+            near.annotate(f"{j + 1}", (mode.eigenvalue.real, mode.frequency_hz), color=colour,
+                          textcoords="offset points", xytext=(5, 5), fontsize="small")
+    suspension = np.array([m.eigenvalue for a in analyses.values()
+                           for m in a.suspension_modes()])
+    (left, right), (bottom, top) = suspension_window(suspension)
+    near.set_xlim(left, right)
+    near.set_ylim(bottom, top)
+    far.add_patch(plt.Rectangle((left, bottom), right - left, top - bottom, fill=False,
+                                edgecolor="black", linestyle="--", linewidth=0.8))
+    near.set_title("suspension modes 1 and 2 (by frequency)")
+    far.set_title("all eigenvalues (dashed: the left panel)")
+    for axis in (near, far):
+        axis.axvline(0.0, color="black", linewidth=0.8)
+        axis.set_xlabel("real part [1/s]  (> 0: unstable)")
+        axis.set_ylabel("imaginary part / 2 pi [Hz]")
+        axis.grid(True, alpha=0.3)
+    near.legend(fontsize="small")
+    figure.suptitle(f"{system_name}: eigenvalues at V = {speed:g} m/s")
+    figure.tight_layout()
     return figure
 
 
 def plot_transient(transient, system_name: str, tyre: str, speed: float) -> plt.Figure:
-    """Time histories of the plant's coordinates and the tyre force, and the y_a-psi_a
-    phase portrait (when the plant has a lateral coordinate)."""
+    """Time histories, one quantity per axis: the steering angle psi_a [rad], the lateral
+    displacement y_a [m] (when the plant has it) and the tyre's lateral force on the rim
+    [kN]; and the y_a-psi_a phase portrait."""
     lateral = "y_a" in transient.states
-    figure, axes = plt.subplots(1, 2 if lateral else 1, figsize=(14 if lateral else 8, 5),
-                                squeeze=False)
-    history = axes[0, 0]
-    history.plot(transient.time, transient.states["psi_a"], label="psi_a [rad]")
+    rows = [("psi_a", "steering angle psi_a [rad]", 1.0)]
     if lateral:
-        history.plot(transient.time, transient.states["y_a"] * 10.0, label="y_a x 10 [m]")
-        portrait = axes[0, 1]
+        rows.append(("y_a", "lateral displacement y_a [m]", 1.0))
+    figure = plt.figure(figsize=(14 if lateral else 8, 2.6 * (len(rows) + 1) + 0.6))
+    grid = figure.add_gridspec(len(rows) + 1, 2 if lateral else 1)
+    histories = [figure.add_subplot(grid[i, 0]) for i in range(len(rows) + 1)]
+    for axis, (name, label, _) in zip(histories, rows, strict=False):
+        axis.plot(transient.time, transient.states[name], color="tab:blue")
+        axis.set_ylabel(label)
+    histories[-1].plot(transient.time, transient.rim_force[0] / 1000.0, color="tab:red")
+    histories[-1].set_ylabel("tyre F_y on the rim [kN]")
+    histories[-1].set_xlabel("time [s]")
+    for axis in histories:
+        axis.grid(True, alpha=0.3)
+        axis.sharex(histories[0])
+    if lateral:
+        portrait = figure.add_subplot(grid[:, 1])
         portrait.plot(transient.states["y_a"], transient.states["psi_a"], linewidth=0.8)
         portrait.set_xlabel("lateral displacement y_a [m]")
         portrait.set_ylabel("steering angle psi_a [rad]")
         portrait.set_title("phase portrait")
         portrait.grid(True, alpha=0.3)
-    force = history.twinx()
-    force.plot(transient.time, transient.rim_force[0] / 1000.0, color="tab:red",
-               linewidth=0.7, alpha=0.6, label="tyre F_y [kN]")
-    force.set_ylabel("tyre lateral force on the rim F_y [kN]", color="tab:red")
-    history.set_xlabel("time [s]")
-    history.set_ylabel("axle coordinates")
-    history.grid(True, alpha=0.3)
-    lines = history.get_legend_handles_labels()[0] + force.get_legend_handles_labels()[0]
-    history.legend(lines, [line.get_label() for line in lines], fontsize="small")
     fitted, linear = transient.fitted, transient.linear
     note = "" if fitted is None else (
         f"\nfitted {fitted.growth_rate:+.3f} 1/s at {fitted.frequency_hz:.2f} Hz; linear "
         f"{linear.growth_rate:+.3f} 1/s at {linear.frequency_hz:.2f} Hz")
-    history.set_title(f"{system_name}\n{tyre_label(tyre)} tyre, V = {speed:g} m/s{note}")
+    histories[0].set_title(f"{system_name}\n{tyre_label(tyre)} tyre, V = {speed:g} m/s{note}")
     figure.tight_layout()
     return figure
