@@ -24,7 +24,8 @@ from shimmy_drake.commands.common import (
 from shimmy_drake.diagrams import build_front_axle
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.io.output import save_figure, write_csv, write_text
-from shimmy_drake.parameters import CasteredWheelSystem, System
+from shimmy_drake.parameters import CasteredWheelSystem, System, axis_label
+from shimmy_drake.plots.linear import plot_mode_shapes, plot_root_locus
 from shimmy_drake.plots.maps import plot_max_real, plot_unstable_areas
 from shimmy_drake.plots.modes import plot_eigenvalues, plot_speed_sweep
 from shimmy_drake.tyres import tyre_label, tyre_names
@@ -41,6 +42,7 @@ class TyreResult:
     """Everything ``analyze`` computes for one tyre model."""
 
     nominal: ModalAnalysis
+    sweep: list[ModalAnalysis]  # the modes at each speed of the sweep
     tracks: ModeTracks
     critical: list[CriticalSpeed]
     stability: StabilityMap
@@ -54,8 +56,8 @@ def analyze(system: System, out: Path, tyres: Sequence[str],
     results = {}
     for tyre in tyres:
         model = build_front_axle(system, tyre)
-        _, tracks = speed_sweep(model, speeds)
-        results[tyre] = TyreResult(modes_at(model), tracks,
+        sweep, tracks = speed_sweep(model, speeds)
+        results[tyre] = TyreResult(modes_at(model), sweep, tracks,
                                    critical_speeds(model, speeds, tracks),
                                    stability_map(model, caster, yaw))
     out = Path(out)
@@ -66,12 +68,17 @@ def analyze(system: System, out: Path, tyres: Sequence[str],
               out / "speed_sweep.png"),
         _save(plot_eigenvalues({t: r.nominal for t, r in results.items()}, system.name,
                                system.speed), out / "eigenvalues.png"),
+        _save(plot_root_locus({t: (r.sweep, r.tracks) for t, r in results.items()}, "speed",
+                              system.name), out / "root_locus.png"),
         _save(plot_unstable_areas({t: r.stability for t, r in results.items()}, system),
               out / "map_unstable_areas.png"),
     ]
+    paths += [_save(plot_mode_shapes(r.nominal, system.name, t, system.speed),
+                    out / f"mode_shapes_{t}.png") for t, r in results.items()]
     paths += [_save(plot_max_real(r.stability, system), out / f"map_{t}.png")
               for t, r in results.items()]
-    paths.append(write_text(out / "report.md", _report(system, results, speeds)))
+    paths.append(write_text(out / "report.md",
+                            _report(system, results, speeds, (caster, yaw))))
     return paths
 
 
@@ -104,13 +111,33 @@ def _write_sweep_csv(path: Path, results: dict[str, TyreResult]) -> Path:
     return write_csv(path, header, rows)
 
 
-def _report(system: System, results: dict[str, TyreResult], speeds: Sequence[float]) -> str:
+# What the report's words mean (thesis ch. 5; design).
+_GLOSSARY = [
+    "**Mode 1 and mode 2** are the two suspension modes: the oscillatory eigenvalue pairs in "
+    "which the axle's coordinates y_a, psi_a take part most (participation factors, at least "
+    "10 %); the other pairs are tyre modes. At the nominal speed they are numbered by "
+    "increasing frequency; in the speed sweep they are numbered at the lowest speed and "
+    "followed by eigenvector continuity, so a mode keeps its number where the frequencies "
+    "cross.",
+    "**eta** = |psi_a| / |y_a| [rad/m] is a mode's amplitude ratio: how much the wheel steers "
+    "per metre of lateral axle motion (large: a yaw mode, small: a lateral mode).",
+    "**xi** [deg] is the phase of psi_a relative to y_a, in (-180, 180]: positive when the "
+    "steering motion leads the lateral motion. The mode shape figures draw psi_a / y_a as a "
+    "phasor of length eta at the angle xi.",
+]
+
+
+def _report(system: System, results: dict[str, TyreResult], speeds: Sequence[float],
+            axes: tuple) -> str:
+    (x_key, x_values), (y_key, y_values) = axes
     lines = [
         f"# Shimmy analysis: {system.name}",
         "",
         f"Nominal speed V = {system.speed:g} m/s, caster {system.axle.caster_deg:g} deg, "
         f"yaw stiffness {system.axle.yaw_stiffness:g} N m/rad, "
         f"lateral stiffness {system.axle.lateral_stiffness:g} N/m.",
+        "",
+        *[f"- {entry}" for entry in _GLOSSARY],
         "",
         "## Modes at the nominal speed",
         "",
@@ -140,9 +167,17 @@ def _report(system: System, results: dict[str, TyreResult], speeds: Sequence[flo
                           for c in result.critical) or "none"
         lines.append(f"- {tyre_label(tyre)}: {found}")
     lines += ["", "## Figures", "", "![suspension modes against speed](speed_sweep.png)", "",
+              "Root locus: the eigenvalues from "
+              f"{speeds[0]:g} to {speeds[-1]:g} m/s, coloured by speed (right of the black "
+              "line: unstable):", "", "![root locus against speed](root_locus.png)", "",
               "![eigenvalues at the nominal speed](eigenvalues.png)", "",
-              "Caster x yaw stiffness at the nominal speed (grey: unstable):", "",
-              "![unstable areas](map_unstable_areas.png)", ""]
+              "Mode shapes at the nominal speed (eta and xi as phasors):", ""]
+    lines += [f"![mode shapes, {tyre_label(t)}](mode_shapes_{t}.png)" for t in results]
+    lines += ["", f"Stability maps at the nominal speed over {axis_label(x_key)} "
+              f"{x_values[0]:g} to {x_values[-1]:g} and {axis_label(y_key)} "
+              f"{y_values[0]:g} to {y_values[-1]:g} (twice the nominal), "
+              f"{len(x_values)} x {len(y_values)} points; the star is the design point "
+              "(grey: unstable):", "", "![unstable areas](map_unstable_areas.png)", ""]
     lines += [f"![largest real part, {tyre_label(t)}](map_{t}.png)" for t in results]
     lines += ["", "Tables: `modes.csv` (nominal speed), `speed_sweep.csv` (tracked suspension "
               "modes).", ""]

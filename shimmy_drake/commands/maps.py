@@ -86,10 +86,11 @@ def write_map(m: StabilityMap, system: System, out: Path) -> list[Path]:
 
 
 def run_sweep(system: System, tyres: list[str], axis, speed: float | None) -> dict:
-    """Tracked suspension modes of each tyre model along ``axis`` = (key, values)."""
+    """(modal analyses, tracked suspension modes) of each tyre model along ``axis`` =
+    (key, values)."""
     from shimmy_drake.analysis.sweep import parameter_sweep
 
-    return {tyre: parameter_sweep(build_front_axle(system, tyre), axis[0], axis[1], speed)[1]
+    return {tyre: parameter_sweep(build_front_axle(system, tyre), axis[0], axis[1], speed)
             for tyre in tyres}
 
 
@@ -106,11 +107,14 @@ def sweep_document(system: System, tyre: str, key: str, tracks, speed: float) ->
             "param": {"key": key, "values": tracks.values.tolist()}, "modes": modes}
 
 
-def write_sweep(tracks: dict, key: str, system: System, speed: float, out: Path) -> list[Path]:
-    """sweep_<key>.csv and sweep_<key>.png."""
+def write_sweep(sweeps: dict, key: str, system: System, speed: float, out: Path) -> list[Path]:
+    """sweep_<key>.csv, sweep_<key>.png and root_locus_<key>.png of :func:`run_sweep`'s
+    result."""
+    from shimmy_drake.plots.linear import plot_root_locus
     from shimmy_drake.plots.maps import plot_mode_tracks
 
     out = Path(out)
+    tracks = {tyre: tracked for tyre, (_, tracked) in sweeps.items()}
     rows = [[tyre, t.values[i], j + 1, t.frequency_hz[i, j], t.damping_ratio[i, j],
              t.amplitude_ratio[i, j], t.phase_deg[i, j]]
             for tyre, t in tracks.items() for i in range(len(t.values))
@@ -119,9 +123,12 @@ def write_sweep(tracks: dict, key: str, system: System, speed: float, out: Path)
     paths = [write_csv(out / f"{stem}.csv", ["tyre", key, "mode", "frequency_hz",
                                               "damping_ratio", "amplitude_ratio_rad_m",
                                               "phase_deg"], rows)]
-    figure = plot_mode_tracks(tracks, key, system.name, None if key == "speed" else speed)
-    paths.append(save_figure(figure, out / f"{stem}.png"))
-    plt.close(figure)
+    at = None if key == "speed" else speed
+    for name, figure in ((stem, plot_mode_tracks(tracks, key, system.name, at)),
+                         (f"root_locus_{key.replace('.', '_')}",
+                          plot_root_locus(sweeps, key, system.name, at))):
+        paths.append(save_figure(figure, out / f"{name}.png"))
+        plt.close(figure)
     return paths
 
 
@@ -175,10 +182,10 @@ def sweep_run(args: argparse.Namespace) -> int:
     system = load(args)
     axis = parse_axis(args.param, "--param", system)
     tyres = one_tyre_for_json(args, system)
-    tracks = run_sweep(system, tyres, axis, system.speed)
-    return emit(args, lambda: sweep_document(system, tyres[0], axis[0], tracks[tyres[0]],
+    sweeps = run_sweep(system, tyres, axis, system.speed)
+    return emit(args, lambda: sweep_document(system, tyres[0], axis[0], sweeps[tyres[0]][1],
                                              system.speed),
-                lambda: write_sweep(tracks, axis[0], system, system.speed, args.out))
+                lambda: write_sweep(sweeps, axis[0], system, system.speed, args.out))
 
 
 COMMANDS = {"map": Command(map_arguments, map_run), "sweep": Command(sweep_arguments, sweep_run)}

@@ -105,12 +105,13 @@ def plot_unstable_areas(maps: dict[str, StabilityMap], system: System, changed=N
     for column, tyre in enumerate(tyres):
         for row in range(len(speeds)):
             axis, m = axes[row, column], maps[tyre]
-            axis.contourf(m.x_values, m.y_values, (~m.stable[row]).astype(float),
-                          levels=[0.5, 1.5], colors=["0.7"])
+            # Areas from the same field as the boundary lines: max real part >= 0.
+            axis.contourf(m.x_values, m.y_values, m.max_real[row], levels=[0.0, np.inf],
+                          colors=["0.7"])
             if changed is not None:
                 c = changed[tyre]
-                axis.contourf(c.x_values, c.y_values, (~c.stable[row]).astype(float),
-                              levels=[0.5, 1.5], colors="none", hatches=["///"])
+                axis.contourf(c.x_values, c.y_values, c.max_real[row], levels=[0.0, np.inf],
+                              colors="none", hatches=["///"])
                 axis.contour(c.x_values, c.y_values, c.max_real[row], levels=[0.0],
                              colors="black", linestyles="--", linewidths=1.2)
             _mark_design(axis, design_point(system, m))
