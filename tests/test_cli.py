@@ -66,9 +66,14 @@ def test_analyze_writes_report_figures_and_tables(capsys, tmp_path):
     written = {Path(line).name for line in out.split()}
     assert written == {"report.md", "modes.csv", "speed_sweep.csv", "speed_sweep.png",
                        "eigenvalues.png", "map_unstable_areas.png", "map_straight_tangent.png",
-                       "map_von_schlippe.png", "map_rigid_ring.png"}
+                       "map_von_schlippe.png", "map_rigid_ring.png", "root_locus.png",
+                       "mode_shapes_straight_tangent.png", "mode_shapes_von_schlippe.png",
+                       "mode_shapes_rigid_ring.png"}
     report = (tmp_path / "report.md").read_text()
     assert all(label in report for label in ("straight tangent", "von schlippe", "rigid ring"))
+    assert all(word in report for word in ("**Mode 1 and mode 2**", "**eta**", "**xi**"))
+    # The map ranges: caster -20..20 deg, yaw stiffness 0 to twice the truck's 1.2e5 N m/rad.
+    assert "axle.caster_deg [deg] -20 to 20" in report and "0 to 240000" in report
     assert "Critical speeds" in report
     rows = (tmp_path / "speed_sweep.csv").read_text().splitlines()
     assert len(rows) == 1 + 3 * 6 * 2  # header + tyre models x speeds x suspension modes
@@ -86,6 +91,10 @@ def test_analyze_writes_report_figures_and_tables(capsys, tmp_path):
     (["bode", "--input", "yaw", "--speed", "-3"], "--speed -3: must be positive"),
     (["step", "--input", "yaw", "--speed", "0"], "--speed 0: must be positive"),
     (["bode", "--input", "yaw", "--frequency", "10:1:5"], "0 < START < STOP"),
+    (["frf", "--tyre", "rigid_ring", "--frequency", "10:1:5"], "0 < START < STOP"),
+    (["frf", "--tyre", "rigid_ring", "--speed", "0"], "--speed 0: must be positive"),
+    (["linearize", "--tyre", "rigid_ring", "--set", "axle.mass=-1"], "'axle.mass' = -1.0"),
+    (["params", "--system", "nowhere.yaml"], "nowhere.yaml"),
     (["map", "--tyre", "rigid_ring", "--x", "axle.caster_deg=-95:20:5",
       "--y", "axle.yaw_stiffness=0:1:3"], "between -89 and 89"),
     (["map", "--tyre", "rigid_ring", "--x", "axle.caster=-9:20:5",
@@ -189,7 +198,8 @@ def test_map_and_sweep_write_files(capsys, tmp_path):
                        "axle.yaw_stiffness=5e4:2e5:7", "--out", str(tmp_path))
     assert code == 0
     assert {Path(p).name for p in out.split()} == {"sweep_axle_yaw_stiffness.csv",
-                                                   "sweep_axle_yaw_stiffness.png"}
+                                                   "sweep_axle_yaw_stiffness.png",
+                                                   "root_locus_axle_yaw_stiffness.png"}
     code, out, _ = run(capsys, "sweep", "--tyre", "rigid_ring", "--param", "speed=5:30:4",
                        "--json")
     document = json.loads(out)
