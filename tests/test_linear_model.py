@@ -22,9 +22,10 @@ def truck():
     return build_front_axle(load_system("truck"), "straight_tangent")
 
 
-def _simulate(model, source, duration, period=None, accuracy=1e-10, max_step=None):
-    """Run ``source`` into steering_moment (or lateral_force); returns (times, states,
-    steering angle log, rim force at the end)."""
+def _simulate(model, source, period=None, accuracy=1e-10, max_step=None):
+    """A simulator of ``model`` with ``source`` = (input port, Drake source system) feeding
+    that input and a log of steering_angle; returns (simulator, diagram, model's system in
+    it, log)."""
     builder = DiagramBuilder()
     axle = builder.AddSystem(model.diagram)
     port, system = source
@@ -69,7 +70,7 @@ def test_b_and_d_equal_finite_differences_of_the_simulated_response(truck, port)
     linear = linearize(truck)
     column = linear.inputs.index(port)
     simulator, diagram, axle, _ = _simulate(
-        truck, (port, ConstantVectorSource([amplitude])), 2 * h, max_step=h / 8,
+        truck, (port, ConstantVectorSource([amplitude])), max_step=h / 8,
         accuracy=1e-12)
     context = simulator.get_mutable_context()
     axle_context = axle.GetMyContextFromRoot(context)
@@ -113,7 +114,7 @@ def test_frf_equals_the_modal_sum_and_a_simulated_sine():
         omega = 2 * np.pi * f
         source = ("steering_moment", Sine(amplitude, omega, 0.0, 1))
         simulator, _, _, log = _simulate(build_front_axle(system, "straight_tangent"), source,
-                                         0.6, period=5e-4, accuracy=1e-8)
+                                         period=5e-4, accuracy=1e-8)
         simulator.AdvanceTo(0.6)
         data = log.FindLog(simulator.get_context())
         t, y = data.sample_times(), data.data()[0]
