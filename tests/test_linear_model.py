@@ -114,7 +114,7 @@ def test_frf_equals_the_modal_sum_and_a_simulated_sine():
         omega = 2 * np.pi * f
         source = ("steering_moment", Sine(amplitude, omega, 0.0, 1))
         simulator, _, _, log = _simulate(build_front_axle(system, "straight_tangent"), source,
-                                         period=5e-4, accuracy=1e-8)
+                                         period=2e-3, accuracy=1e-7, max_step=0.01)
         simulator.AdvanceTo(0.6)
         data = log.FindLog(simulator.get_context())
         t, y = data.sample_times(), data.data()[0]
