@@ -75,3 +75,18 @@ def test_eigenvalues_zoom_on_the_suspension_modes_with_all_modes_beside(tyre):
     assert (right - left) < 0.1 * np.ptp(analysis.eigenvalues.real)  # the far modes cut off
     assert far.get_xlim()[0] <= analysis.eigenvalues.real.min()
     plt.close(figure)
+
+
+def test_mode_shape_phasor_of_psi_a_has_length_eta_at_angle_xi():
+    """Thesis ch. 5: eta = |psi_a / y_a| [rad/m], xi its phase [deg]; the phasor drawn is
+    psi_a / y_a from the eigenvector."""
+    from shimmy_drake.plots.linear import plot_mode_shapes
+
+    analysis = modes_at(build_front_axle(load_system("truck"), "rigid_ring"))
+    figure = plot_mode_shapes(analysis, "truck", "rigid_ring", 25.0)
+    for row, mode in enumerate(analysis.suspension_modes()):
+        angular = figure.axes[2 * row + 1]
+        tip = complex(*angular.texts[0].xy)  # the first angular coordinate: psi_a
+        assert abs(tip) == pytest.approx(mode.amplitude_ratio, rel=1e-9)
+        assert np.degrees(np.angle(tip)) == pytest.approx(mode.phase_deg, abs=1e-7)
+    plt.close(figure)
