@@ -69,3 +69,15 @@ def test_a_registered_third_party_name_works_with_tyre(example, tmp_path):
     expected = modes_at(build_front_axle(load_system("truck"), tyre=example.LagTyre_))
     assert_same_spectrum(np.array([complex(*v) for v in document["eigenvalues"]]),
                          expected.eigenvalues, rtol=1e-12)
+
+
+def test_a_registered_name_that_cannot_be_imported_is_named(tmp_path, monkeypatch):
+    from shimmy_drake.tyres import tyre_class
+
+    info = tmp_path / "broken_tyre-0.1.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: broken-tyre\nVersion: 0.1\n")
+    (info / "entry_points.txt").write_text("[shimmy_drake.tyres]\nbroken = nowhere_pkg:Tyre\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    with pytest.raises(ShimmyError, match="shimmy_drake.tyres:broken = nowhere_pkg:Tyre"):
+        tyre_class("broken")

@@ -78,7 +78,12 @@ def tyre_class(tyre, system=None) -> type:
     registered = entry_points(group=ENTRY_POINT_GROUP, name=tyre)
     if registered:
         entry = next(iter(registered))
-        return _checked(entry.load(), f"entry point {ENTRY_POINT_GROUP}:{tyre} = {entry.value}")
+        source = f"entry point {ENTRY_POINT_GROUP}:{tyre} = {entry.value}"
+        try:
+            loaded = entry.load()
+        except (ImportError, AttributeError) as error:
+            raise ShimmyError(f"{source}: cannot be imported: {error}") from error
+        return _checked(loaded, source)
     kind = "front axle" if models is TYRE_MODELS else "castered wheel"
     raise ShimmyError(f"tyre model '{tyre}' is not one of a {kind} system: choose one of "
                       f"{', '.join(list(models) + registered_tyre_names())}")
