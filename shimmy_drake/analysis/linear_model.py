@@ -137,7 +137,7 @@ def linearize(model: FrontAxleModel, speed: float | None = None, system=None) ->
         state_units=tuple(plant_units + list(state_units(model.tyre))),
         input_units=tuple(INPUT_UNITS[p.get_name()] for p in inputs),
         output_units=tuple(plant_units + [_RIM_FORCE_UNITS[k] for k in RIM_FORCE] + ["rad"]),
-        system=model.system.name, tyre=model.tyre_name,
+        system=(model.system if system is None else system).name, tyre=model.tyre_name,
         speed=float(model.tyre.parameters(model.context_of(model.tyre, context))["speed"]),
     )
 
