@@ -6,6 +6,9 @@ spatial velocities; :class:`RimForceApplier` applies a tyre's ``rim_force`` to t
 every plant, so every tyre model works on every plant.
 """
 
+from collections.abc import Sequence
+from typing import Any
+
 import numpy as np
 from pydrake.autodiffutils import AutoDiffXd
 from pydrake.common.value import AbstractValue
@@ -13,6 +16,7 @@ from pydrake.math import RigidTransform_
 from pydrake.multibody.math import SpatialForce_, SpatialVelocity_
 from pydrake.multibody.plant import ExternallyAppliedSpatialForce_
 from pydrake.multibody.tree import BodyIndex
+from pydrake.symbolic import Expression, atan2, if_then_else
 from pydrake.systems.framework import BasicVector_, LeafSystem_
 from pydrake.systems.scalar_conversion import TemplateSystem
 
@@ -48,12 +52,16 @@ def RimMotionSensor_(T):
         def _calc_rim_motion(self, context, output):
             pose = self._poses.Eval(context)[self._body_index]
             velocity = self._velocities.Eval(context)[self._body_index]
-            rpy = pose.rotation().ToRollPitchYaw()  # a third of RollPitchYaw_[T](rotation)
-            rpy_rate = rpy.CalcRpyDtFromAngularVelocityInParent(velocity.rotational())
-            output.SetFromVector([
-                pose.translation()[1], rpy.yaw_angle(), rpy.roll_angle(),
-                velocity.translational()[1], rpy_rate[2], rpy_rate[0],
-            ])
+            if T is Expression:
+                roll, yaw, roll_rate, yaw_rate = roll_and_yaw_expressions(
+                    pose.rotation().matrix(), velocity.rotational())
+            else:
+                rpy = pose.rotation().ToRollPitchYaw()  # a third of RollPitchYaw_[T](rotation)
+                rpy_rate = rpy.CalcRpyDtFromAngularVelocityInParent(velocity.rotational())
+                roll, yaw, roll_rate, yaw_rate = (rpy.roll_angle(), rpy.yaw_angle(),
+                                                  rpy_rate[0], rpy_rate[2])
+            output.SetFromVector([pose.translation()[1], yaw, roll,
+                                  velocity.translational()[1], yaw_rate, roll_rate])
 
     return Impl
 
@@ -94,6 +102,22 @@ def RimForceApplier_(T):
             output.set_value([self._force])
 
     return Impl
+
+
+def roll_and_yaw_expressions(rotation: np.ndarray, angular_velocity: np.ndarray) -> tuple:
+    """Roll, yaw and their rates of R = R_z(yaw) R_y(pitch) R_x(roll) (Drake's
+    ``RollPitchYaw``) in closed form, for ``Expression``: Drake's own decomposition branches
+    on values, which makes expressions of 10^5 terms. Valid for |pitch| < 90 deg.
+
+    The rates from the angular velocity w (the inverse of w = N(rpy) d(rpy)/dt), with
+    cos(yaw) cos(pitch) = R_00, sin(yaw) cos(pitch) = R_10 and sin(pitch) = -R_20:
+    d(roll)/dt = (cos(yaw) w_x + sin(yaw) w_y) / cos(pitch)
+    = (R_00 w_x + R_10 w_y) / (R_00^2 + R_10^2), d(yaw)/dt = sin(pitch) d(roll)/dt + w_z.
+    """
+    R, w = rotation, angular_velocity
+    roll_rate = (R[0, 0] * w[0] + R[1, 0] * w[1]) / (R[0, 0] ** 2 + R[1, 0] ** 2)
+    return (atan2(R[2, 1], R[2, 2]), atan2(R[1, 0], R[0, 0]), roll_rate,
+            -R[2, 0] * roll_rate + w[2])
 
 
 RimMotionSensor = RimMotionSensor_[None]
@@ -138,26 +162,46 @@ def SteeringMoments_(T):
                 vector[self.PARAMETERS.index(name)] = value
 
         def _calc(self, context, output):
-            moment, start, stop, friction, width, play, stiffness = (
-                context.get_numeric_parameter(0).CopyToVector().tolist())
-            pulsing = start <= context.get_time() < stop
-            if not (pulsing or friction != 0.0 or play != 0.0):
+            values = context.get_numeric_parameter(0).CopyToVector().tolist()
+            _, start, stop, friction, _, play, _ = values
+            time = context.get_time()
+            if not (start <= time < stop or friction != 0.0 or play != 0.0):
                 output.SetZero()  # the common case: nothing acts, the state is not read
                 return
             x = self._state.Eval(context)
-            angle, rate = x[self._index], x[self._n + self._index]
-            total = 0.0 * angle + (moment if pulsing else 0.0)
-            if friction != 0.0:
-                total = total - friction * np.tanh(rate / width)
-            if play != 0.0:
-                half = 0.5 * play
-                inside = angle if -half <= angle <= half else (half if angle > 0 else -half)
-                total = total + stiffness * inside
+            angle = x[self._index]
             force = [0.0 * angle] * self._n
-            force[self._index] = total
+            force[self._index] = steering_moment(time, angle, x[self._n + self._index], values)
             output.SetFromVector(force)
 
     return Impl
+
+
+def steering_moment(time: Any, angle: Any, rate: Any, values: Sequence[Any]) -> Any:
+    """The moment of :class:`SteeringMoments` on psi_a [N m] at ``time`` [s], steering
+    ``angle`` [rad] and ``rate`` [rad/s], for its parameter ``values`` (any scalar type)::
+
+        M [start <= t < stop] - M_f tanh(dpsi_a / w) + c_apsi clip(psi_a, -delta/2, delta/2)
+
+    For ``Expression`` the pulse is an ``if_then_else`` in time (none for a constant zero
+    moment) and the clip
+    (|psi_a + delta/2| - |psi_a - delta/2|) / 2, which Drake differentiates wherever
+    |psi_a| != delta/2 (not so min/max).
+    """
+    moment, start, stop, friction, width, play, stiffness = values
+    half = 0.5 * play
+    if isinstance(angle, Expression):
+        pulse = 0.0 if isinstance(moment, float) and moment == 0.0 else if_then_else(
+            time >= start, if_then_else(time < stop, moment, 0.0), 0.0)
+        inside = 0.5 * (abs(angle + half) - abs(angle - half))
+        return pulse - friction * np.tanh(rate / width) + stiffness * inside
+    total = 0.0 * angle + (moment if start <= time < stop else 0.0)
+    if friction != 0.0:
+        total = total - friction * np.tanh(rate / width)
+    if play != 0.0:
+        inside = angle if -half <= angle <= half else (half if angle > 0 else -half)
+        total = total + stiffness * inside
+    return total
 
 
 SteeringMoments = SteeringMoments_[None]

@@ -68,13 +68,7 @@ def build_front_axle(system, tyre: str = "straight_tangent") -> FrontAxleModel:
     :class:`~shimmy_drake.parameters.castered.CasteredWheelSystem`."""
     tyre_type = tyre_class(tyre, system)
     builder = DiagramBuilder()
-    if isinstance(system, CasteredWheelSystem):
-        plant = add_castered_wheel(builder, system)
-    else:
-        if system.axle.kingpin_friction > 0.0:
-            kingpin_width(system.axle)  # a clear error now rather than at the first step
-        plant = add_front_axle(builder, system.axle,
-                               steered_body(system, include_belt=tyre_type.rigid_wheel))
+    plant = add_plant(builder, system, tyre_type.rigid_wheel)
     tyre_system = builder.AddNamedSystem(tyre, tyre_type.from_system(system))
     connect_tyre(builder, plant.plant, int(plant.wheel.index()), tyre_system)
     steering = plant.plant.num_positions() - 1  # psi_a, the last joint (y_a first if any)
@@ -91,6 +85,18 @@ def build_front_axle(system, tyre: str = "straight_tangent") -> FrontAxleModel:
     model = FrontAxleModel(system, tyre, diagram, plant, tyre_system, names, moments)
     return model
 
+
+def add_plant(builder: DiagramBuilder, system, rigid_wheel: bool,
+              force_elements: bool = True):
+    """The plant of ``system`` (front axle or castered wheel test machine), its steered body
+    rim + belt for a ``rigid_wheel`` tyre model; without springs and joint dampers for
+    ``force_elements=False``."""
+    if isinstance(system, CasteredWheelSystem):
+        return add_castered_wheel(builder, system, force_elements=force_elements)
+    if system.axle.kingpin_friction > 0.0:
+        kingpin_width(system.axle)  # a clear error now rather than at the first step
+    return add_front_axle(builder, system.axle, steered_body(system, include_belt=rigid_wheel),
+                          force_elements=force_elements)
 
 
 def connect_tyre(builder: DiagramBuilder, plant, body_index: int, tyre: LeafSystem) -> None:

@@ -2,6 +2,7 @@
 as JSON, or as a CSV table and PNG figures."""
 
 import argparse
+import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -38,15 +39,16 @@ def document(transient: Transient) -> dict:
     }
 
 
-def write(transient: Transient, system, tyre: str, out: Path) -> list[Path]:
-    """simulate.csv (time, states, rim force) and simulate.png."""
+def write(transient: Transient, system, tyre: str, out: Path, label: str = "") -> list[Path]:
+    """simulate.csv (time, states, rim force) and simulate.png (``label`` follows the
+    system's name in its title)."""
     out = Path(out)
     names = list(transient.states)
     rows = [[t, *(transient.states[n][k] for n in names), *transient.rim_force[:, k]]
             for k, t in enumerate(transient.time)]
     paths = [write_csv(out / "simulate.csv",
                        ["time_s", *names, "Fy_N", "Mx_Nm", "Mz_Nm"], rows)]
-    figure = plot_transient(transient, system.name, tyre, system.speed)
+    figure = plot_transient(transient, system.name + label, tyre, system.speed)
     paths.append(save_figure(figure, out / "simulate.png"))
     plt.close(figure)
     return paths
@@ -65,6 +67,14 @@ def arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--accuracy", type=float, default=1e-6,
                         help="integrator target accuracy (default: 1e-6)")
     parser.add_argument("--samples", type=int, default=1001, help="output points")
+    path = parser.add_mutually_exclusive_group()
+    path.add_argument("--linear", dest="path", action="store_const", const="linear",
+                      default="compiled",
+                      help="integrate the linear model: the LinearSystem of the "
+                      "linearization (linear slip law, no kingpin friction or free play)")
+    path.add_argument("--python", dest="path", action="store_const", const="python",
+                      help="integrate the Python reference diagram instead of the "
+                      "compiled one (the default; both are the same model)")
     parser.add_argument("--html", type=Path, metavar="FILE",
                         help="also write an animated 3D view (self-contained HTML, Meshcat)")
     parser.add_argument("--magnify", type=float, default=20.0,
@@ -109,10 +119,15 @@ def run(args: argparse.Namespace) -> int:
     model = build_front_axle(system, args.tyre)
     transient = simulate(model, duration=duration, initial=initial, pulse=pulse,
                          integrator=args.integrator, accuracy=args.accuracy,
-                         samples=max(args.samples, 2))
+                         samples=max(args.samples, 2), path=args.path)
+    label = ""
+    if args.path == "linear":
+        label = ", linear model (LinearSystem of the linearization)"
+        print("shimmy-drake simulate: integrating the linear model, the LinearSystem of the "
+              "linearization", file=sys.stderr)
 
     def files() -> list[Path]:
-        paths = write(transient, system, args.tyre, args.out)
+        paths = write(transient, system, args.tyre, args.out, label)
         if args.html is not None:
             from shimmy_drake.plots.animation import write_animation
 

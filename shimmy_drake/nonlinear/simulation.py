@@ -6,30 +6,35 @@ steering joint. The response is sampled at fixed times; the growth rate and freq
 its dominant oscillation are fitted and set beside the linear eigenvalue of the least
 damped mode. A run that leaves the small-angle range stops with an error rather than
 writing numbers that mean nothing.
+
+By default the compiled diagram (:mod:`~shimmy_drake.nonlinear.compiled`, Drake's C++
+systems only) is integrated; ``path="python"`` integrates the Python reference diagram and
+``path="linear"`` the linear model.
 """
 
 import dataclasses
 
 import numpy as np
-from pydrake.systems.analysis import ResetIntegratorFromFlags, Simulator
 from scipy.optimize import curve_fit
 
 from shimmy_drake.analysis.sweep import modes_at
 from shimmy_drake.diagrams import FrontAxleModel
 from shimmy_drake.errors import ShimmyError
+from shimmy_drake.nonlinear.compiled import compiled_model
+from shimmy_drake.nonlinear.integration import (
+    MAX_STEERING_ANGLE,
+    Setup,
+    SteeringPulse,
+    integrate,
+)
+from shimmy_drake.nonlinear.linear_model import linear_setup
 
-# Largest steering angle [rad] of a meaningful run: the tyre models are linear in slip and
-# the rim motion is taken in small angles (thesis sec. 4.2).
-MAX_STEERING_ANGLE = 0.5
+# Simulation paths: the compiled diagram (C++ systems only, the default), the Python
+# reference diagram, the LinearSystem of the linearization (a linear model only).
+PATHS = ("compiled", "python", "linear")
 
-
-@dataclasses.dataclass(frozen=True)
-class SteeringPulse:
-    """A steering moment [N m] on the steering joint from ``start`` to ``stop`` [s]."""
-
-    moment: float
-    start: float
-    stop: float
+__all__ = ["MAX_STEERING_ANGLE", "PATHS", "Oscillation", "SteeringPulse", "Transient",
+           "fit_oscillation", "reference_setup", "simulate"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -51,54 +56,54 @@ class Transient:
     linear: Oscillation | None
 
 
+def reference_setup(model: FrontAxleModel, system, pulse: SteeringPulse | None = None) -> Setup:
+    """The Python diagram of ``model`` (the reference path) with the parameters of
+    ``system`` and a steering ``pulse``."""
+    def prepare(context) -> None:
+        model.set_parameters(context, system)
+        if pulse is not None:
+            model.moments.set_values(model.moments.GetMyMutableContextFromRoot(context),
+                                     moment=pulse.moment, start=pulse.start, stop=pulse.stop)
+
+    port = model.tyre.GetOutputPort("rim_force")
+    return Setup(model.diagram, prepare,
+                 lambda context: port.Eval(model.tyre.GetMyContextFromRoot(context)))
+
+
 def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float],
              pulse: SteeringPulse | None = None, integrator: str = "runge_kutta3",
-             accuracy: float = 1e-6, samples: int = 1001, system=None) -> Transient:
+             accuracy: float = 1e-6, samples: int = 1001, system=None,
+             path: str = "compiled") -> Transient:
     """Simulate ``model`` for ``duration`` [s] from ``initial`` (state name -> value), with
-    the parameters of ``system`` (default: the model's) set in the Context."""
+    the parameters of ``system`` (default: the model's), on the simulation ``path``: the
+    compiled diagram (:mod:`.compiled`), the Python reference diagram, or the linear model
+    (:mod:`.linear_model`)."""
     unknown = sorted(set(initial) - set(model.state_names))
     if unknown:
         raise ShimmyError(f"--initial {', '.join(unknown)}: not a state; the states are "
                           f"{', '.join(model.state_names)}")
-    diagram = model.diagram
-    simulator = Simulator(diagram)
-    context = simulator.get_mutable_context()
-    diagram_context = context
-    model.set_parameters(context, model.system if system is None else system)
-    if pulse is not None:
-        model.moments.set_values(model.moments.GetMyMutableContextFromRoot(context),
-                                 moment=pulse.moment, start=pulse.start, stop=pulse.stop)
+    system = model.system if system is None else system
+    if path == "compiled":
+        setup = compiled_model(model, system, pulse is not None).setup(system, pulse)
+    elif path == "python":
+        setup = reference_setup(model, system, pulse)
+    elif path == "linear":
+        setup = linear_setup(model, system, pulse)
+    else:
+        raise ValueError(f"path {path!r}: not one of {', '.join(PATHS)}")
     state = np.zeros(len(model.state_names))
     for name, value in initial.items():
         state[model.state_names.index(name)] = value
-    diagram_context.SetContinuousState(state)
-    ResetIntegratorFromFlags(simulator, integrator, max_step_size=duration / 50)
-    simulator.get_mutable_integrator().set_target_accuracy(accuracy)
-    simulator.Initialize()
-    times = np.linspace(0.0, duration, samples)
-    history = np.empty((len(state), samples))
-    forces = np.empty((3, samples))
-    tyre_context = model.tyre.GetMyContextFromRoot(context)
-    rim_force = model.tyre.GetOutputPort("rim_force")
-    steering = model.state_names.index("psi_a")
-    for k, t in enumerate(times):
-        simulator.AdvanceTo(t)
-        history[:, k] = diagram_context.get_continuous_state_vector().CopyToVector()
-        forces[:, k] = rim_force.Eval(tyre_context)
-        if not np.all(np.isfinite(history[:, k])) or abs(history[steering, k]) > \
-                MAX_STEERING_ANGLE:
-            raise ShimmyError(
-                f"simulation diverged at t = {t:.4g} s: |psi_a| = "
-                f"{abs(history[steering, k]):.3g} rad > {MAX_STEERING_ANGLE} rad, beyond the "
-                "small-angle models; the axle is unstable here (see `shimmy-drake modes`): "
-                "shorten --duration or reduce --initial")
-    states = dict(zip(model.state_names, history, strict=True))
+    run = integrate(setup, state, duration=duration, samples=samples,
+                    steering=model.state_names.index("psi_a"), integrator=integrator,
+                    accuracy=accuracy)
+    states = dict(zip(model.state_names, run.states, strict=True))
     candidates = [Oscillation(m.eigenvalue.real, m.frequency_hz)
                   for m in modes_at(model, system=system).suspension_modes()]
-    fitted = fit_oscillation(times, states["psi_a"], candidates)
+    fitted = fit_oscillation(run.time, states["psi_a"], candidates)
     linear = None if fitted is None else min(
         candidates, key=lambda c: abs(c.frequency_hz - fitted.frequency_hz))
-    return Transient(times, states, forces, fitted, linear)
+    return Transient(run.time, states, run.rim_force, fitted, linear)
 
 
 def fit_oscillation(time: np.ndarray, signal: np.ndarray,

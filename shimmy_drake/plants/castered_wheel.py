@@ -50,8 +50,15 @@ class CasteredWheel:
     wheel: RigidBody
     pivot: RevoluteJoint
     pivot_on_wheel: FixedOffsetFrame
+    # False for a plant built without its pivot damper (``force_elements=False``).
+    force_elements: bool = True
 
     state_names = STATE_NAMES
+
+    @staticmethod
+    def joint_springs(system: CasteredWheelSystem) -> tuple[list[float], list[float]]:
+        """No stiffness on the pivot; its damping C_D, as the joint damper applies it."""
+        return [0.0], [system.machine.pivot_damping]
 
     @staticmethod
     def springs(system: CasteredWheelSystem) -> tuple[np.ndarray, np.ndarray]:
@@ -64,13 +71,15 @@ class CasteredWheel:
         self.wheel.SetSpatialInertiaInBodyFrame(context, machine_spatial_inertia(machine))
         self.pivot_on_wheel.SetPoseInParentFrame(
             context, RigidTransform([machine.trail, 0.0, 0.0]))
-        self.pivot.SetDampingVector(context, [machine.pivot_damping])
+        if self.force_elements:
+            self.pivot.SetDampingVector(context, [machine.pivot_damping])
 
 
 def add_castered_wheel(builder: DiagramBuilder, system: CasteredWheelSystem,
-                       scene_graph=None, wheel_radius: float = 0.23) -> CasteredWheel:
+                       scene_graph=None, wheel_radius: float = 0.23,
+                       force_elements: bool = True) -> CasteredWheel:
     """Add the finalized test machine plant to ``builder`` (with illustration geometry when
-    a ``scene_graph`` is given)."""
+    a ``scene_graph`` is given); without its pivot damper for ``force_elements=False``."""
     machine = system.machine
     plant = builder.AddSystem(MultibodyPlant(time_step=0.0))
     plant.set_name("castered_wheel")
@@ -81,11 +90,13 @@ def add_castered_wheel(builder: DiagramBuilder, system: CasteredWheelSystem,
     pivot_frame = plant.AddFrame(FixedOffsetFrame(
         "pivot_on_wheel", wheel.body_frame(), RigidTransform([machine.trail, 0.0, 0.0])))
     pivot = plant.AddJoint(RevoluteJoint("psi_a", plant.world_frame(), pivot_frame,
-                                         [0.0, 0.0, 1.0], damping=machine.pivot_damping))
+                                         [0.0, 0.0, 1.0],
+                                         damping=machine.pivot_damping if force_elements
+                                         else 0.0))
     if scene_graph is not None:
         register_illustration(plant, wheel, wheel_radius, None,
                               RigidTransform([machine.trail, 0.0, 0.0]))
     plant.Finalize()
     if scene_graph is not None:
         connect_scene_graph(builder, plant, scene_graph)
-    return CasteredWheel(plant, wheel, pivot, pivot_frame)
+    return CasteredWheel(plant, wheel, pivot, pivot_frame, force_elements)

@@ -99,8 +99,9 @@ class FrontAxle:
     wheel: RigidBody
     lateral_joint: PrismaticJoint
     steering_joint: RevoluteJoint
-    steering_spring: RevoluteSpring
-    lateral_spring: LinearBushingRollPitchYaw
+    # None in a plant built without force elements (``add_front_axle(force_elements=False)``).
+    steering_spring: RevoluteSpring | None
+    lateral_spring: LinearBushingRollPitchYaw | None
     axis_on_axle: FixedOffsetFrame
     axis_on_wheel: FixedOffsetFrame
 
@@ -110,6 +111,14 @@ class FrontAxle:
         """Write the axle and steered-body parameters of ``system`` into the plant's Context;
         the steered body is rim + belt for a rigid-wheel tyre model, else the rim."""
         self.set_parameters(context, system.axle, steered_body(system, include_belt=rigid_wheel))
+
+    @staticmethod
+    def joint_springs(system) -> tuple[list[float], list[float]]:
+        """Stiffness [c_ay, c_apsi] and damping [k_ay, k_apsi] on [y_a, psi_a] as the force
+        elements and joint dampers apply them (the free play acts in ``SteeringMoments``)."""
+        axle = system.axle
+        return ([axle.lateral_stiffness, axle.yaw_stiffness],
+                [axle.lateral_damping, axle.yaw_damping])
 
     @staticmethod
     def springs(system) -> tuple[np.ndarray, np.ndarray]:
@@ -130,6 +139,8 @@ class FrontAxle:
         pose = steering_axis_pose(axle)
         self.axis_on_axle.SetPoseInParentFrame(context, pose)
         self.axis_on_wheel.SetPoseInParentFrame(context, pose)
+        if self.steering_spring is None:  # built without force elements
+            return
         self.steering_spring.SetStiffness(context, axle.yaw_stiffness)
         self.lateral_spring.SetForceStiffnessConstants(context, [0.0, axle.lateral_stiffness, 0.0])
         self.lateral_joint.SetDampingVector(context, [axle.lateral_damping])
@@ -137,11 +148,14 @@ class FrontAxle:
 
 
 def add_front_axle(builder: DiagramBuilder, axle: Axle, body: SteeredBody,
-                   scene_graph=None, wheel_radius: float = 0.3) -> FrontAxle:
+                   scene_graph=None, wheel_radius: float = 0.3,
+                   force_elements: bool = True) -> FrontAxle:
     """Add the finalized front axle plant to ``builder``, with defaults from the parameters.
 
     With a ``scene_graph``, the plant also registers illustration geometry (wheel, axle,
-    steering axis) for a 3D view.
+    steering axis) for a 3D view. With ``force_elements=False`` the plant has its bodies
+    and joints only, no springs and no joint damping: whoever feeds its generalized-force
+    input applies them (the compiled path, where they cost a third of the plant's time).
     """
     plant = builder.AddSystem(MultibodyPlant(time_step=0.0))
     plant.set_name("front_axle")
@@ -156,7 +170,7 @@ def add_front_axle(builder: DiagramBuilder, axle: Axle, body: SteeredBody,
     wheel = plant.AddRigidBody("wheel", steered_spatial_inertia(body))
     lateral = plant.AddJoint(PrismaticJoint(
         "y_a", plant.world_frame(), axle_body.body_frame(), [0.0, 1.0, 0.0],
-        damping=axle.lateral_damping,
+        damping=axle.lateral_damping if force_elements else 0.0,
     ))
     pose = steering_axis_pose(axle)
     on_axle = plant.AddFrame(
@@ -164,15 +178,19 @@ def add_front_axle(builder: DiagramBuilder, axle: Axle, body: SteeredBody,
     on_wheel = plant.AddFrame(
         FixedOffsetFrame("steering_axis_on_wheel", wheel.body_frame(), pose))
     steering = plant.AddJoint(RevoluteJoint(
-        "psi_a", on_axle, on_wheel, [0.0, 0.0, 1.0], damping=axle.yaw_damping,
+        "psi_a", on_axle, on_wheel, [0.0, 0.0, 1.0],
+        damping=axle.yaw_damping if force_elements else 0.0,
     ))
-    spring = plant.AddForceElement(RevoluteSpring(steering, 0.0, axle.yaw_stiffness))
-    bushing = plant.AddForceElement(LinearBushingRollPitchYaw(
-        plant.world_frame(), axle_body.body_frame(),
-        torque_stiffness_constants=[0.0, 0.0, 0.0], torque_damping_constants=[0.0, 0.0, 0.0],
-        force_stiffness_constants=[0.0, axle.lateral_stiffness, 0.0],
-        force_damping_constants=[0.0, 0.0, 0.0],
-    ))
+    spring = bushing = None
+    if force_elements:
+        spring = plant.AddForceElement(RevoluteSpring(steering, 0.0, axle.yaw_stiffness))
+        bushing = plant.AddForceElement(LinearBushingRollPitchYaw(
+            plant.world_frame(), axle_body.body_frame(),
+            torque_stiffness_constants=[0.0, 0.0, 0.0],
+            torque_damping_constants=[0.0, 0.0, 0.0],
+            force_stiffness_constants=[0.0, axle.lateral_stiffness, 0.0],
+            force_damping_constants=[0.0, 0.0, 0.0],
+        ))
     if scene_graph is not None:
         register_illustration(plant, wheel, wheel_radius, axle_body, pose)
     plant.Finalize()

@@ -35,7 +35,7 @@ def _sliding(slip: Any, stiffness: Any, limit: float, sliding: Any, adhesion: An
     """``sliding`` where C |tan a| >= 3 mu F_z, else ``adhesion`` (symbolic-safe)."""
     measure = abs(np.tan(slip)) * stiffness
     if isinstance(measure, Expression):
-        return if_then_else(measure >= 3.0 * limit, Expression(sliding), Expression(adhesion))
+        return if_then_else(measure >= 3.0 * limit, sliding + Expression(), adhesion + Expression())
     return sliding if measure >= 3.0 * limit else adhesion
 
 
