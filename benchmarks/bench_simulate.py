@@ -1,51 +1,101 @@
-"""Wall time of a transient with Drake's Simulator against scipy's solve_ivp on the same
-system's linear ODE, same duration, same tolerance, same process.
+"""Wall time of a transient with Drake's Simulator on each simulation path, against scipy's
+solve_ivp at equal achieved accuracy, same duration, same process.
 
     python benchmarks/bench_simulate.py [--duration 2] [--repeat 3]
 
-What is compared, for the truck's front axle with the straight tangent and the rigid ring
-tyre, from psi_a = 1 mrad over 2 s with 1001 output samples:
+What is compared, for the truck's front axle from psi_a = 1 mrad over 2 s with 1001 output
+samples, RK3 (``runge_kutta3``) at accuracy 1e-6:
 
-- Drake: :func:`shimmy_drake.nonlinear.simulation.simulate` as a user calls it: the Simulator
-  (``runge_kutta3``) on the front-axle Diagram (MultibodyPlant, rim adapters, tyre
-  LeafSystem), AdvanceTo each sample time, plus its fit of the oscillation.
-- scipy: ``solve_ivp(method="RK23")`` on dx/dt = A x, with A the state matrix (it equals the
-  thesis's closed form, eq. 4.22 and appendix E, to 1e-12: tests/test_*_axle.py), a
-  prebuilt matrix: the cheapest faithful right-hand side. ``t_eval`` gives the samples.
+- paths: ``python``, the reference Diagram (MultibodyPlant with its springs, rim adapters,
+  tyre LeafSystem, steering moments, all Python but the plant); ``compiled``, the compiled
+  diagram of :mod:`shimmy_drake.nonlinear.compiled` (C++ systems only); ``linear``, the
+  ``LinearSystem`` of the linearization (``simulate --linear``).
+- per evaluation: the Simulator's run divided by its derivative evaluations (the
+  integrator's own work included); ``Simulator``: that run alone; ``simulate()``: the call a
+  user makes, with the fit of the oscillation and the linear modes beside it.
+- error: the largest deviation over samples and states from exp(A t) x0 (A: the state
+  matrix, equal to the thesis's closed form to 1e-12, tests/test_*_axle.py).
+- solve_ivp: ``RK23`` on dx/dt = A x with a prebuilt matrix, the cheapest faithful
+  right-hand side, at the loosest rtol (steps of 10^(1/4), atol 1e-12 a floor) whose
+  error is no larger than the path's: the comparison at equal accuracy. Drake accepts a
+  step when the infinity norm of its error estimate is below ``accuracy`` (absolute for
+  these mrad states), solve_ivp when the RMS of the error relative to atol + rtol |x| is
+  below one, hence the search.
+- Fiala: the truck with the saturating law of examples/truck_limit_cycles.py at 16 m/s
+  (beyond its critical speed) from 0.02 rad: the error against a reference run of the
+  compiled diagram with RK5 at accuracy 1e-12, solve_ivp on the compiled diagram's
+  derivatives (the cheapest right-hand side of the nonlinear model in Python).
 
-The tolerance: Drake's ``accuracy`` is, by its documentation, roughly the number of
-significant digits (1e-6: six); here it maps to scipy's ``rtol``, with ``atol = 1e-12`` only
-as a floor. The error norms differ, which is why the numbers of steps differ: Drake accepts a
-step when the infinity norm of its error estimate, with unit state weights (pydrake does not
-expose the weights), is below ``accuracy`` -- an absolute bound, loose for these mrad states;
-solve_ivp when the RMS norm of the error relative to atol + rtol |x| is below one. At this
-mapping RK3 takes about half the derivative evaluations of RK23 for the straight tangent
-(a third for the rigid ring) but ends less accurate, so the table also gives each run's
-largest error against exp(A t) x0 over the samples and states, and the ratio against
-solve_ivp at the loosest rtol (in steps of 10^(1/4)) whose error is no larger than Drake's:
-the comparison at equal accuracy.
-
-The issue's target is a ratio <= 3 at the same tolerance for both axles.
+The issue's targets (issue 19): per evaluation <= 5 us for the straight tangent, <= 10 us
+for the rigid ring; compiled Simulator run <= 0.5 x solve_ivp at equal error.
 """
 
 import argparse
+import time
 
 import numpy as np
 import scipy.linalg
 from scipy.integrate import solve_ivp
 from timing import best_each
 
-from shimmy_drake import build_front_axle, load_system, state_matrix
-from shimmy_drake.nonlinear.simulation import simulate
+from shimmy_drake import build_front_axle, load_system, state_matrix, with_values
+from shimmy_drake.nonlinear.compiled import build_compiled, compiled_model
+from shimmy_drake.nonlinear.integration import integrate
+from shimmy_drake.nonlinear.linear_model import linear_setup
+from shimmy_drake.nonlinear.simulation import reference_setup, simulate
 
 ACCURACY = 1e-6
 STEERING = 1e-3  # initial psi_a [rad]
+FIALA = ["tyre.slip_law=fiala", "tyre.vertical_load=34814", "tyre.friction_coefficient=0.9",
+         "axle.lateral_damping=500", "axle.yaw_damping=10", "speed=16"]
+RTOLS = ACCURACY * 10.0 ** (np.arange(16, -25, -1) / 4)
 
 
-def solve(A: np.ndarray, x0: np.ndarray, times: np.ndarray, rtol: float) -> np.ndarray:
-    """x at ``times`` from solve_ivp's RK23 on dx/dt = A x."""
-    return solve_ivp(lambda t, x: A @ x, (0.0, times[-1]), x0, method="RK23", rtol=rtol,
-                     atol=1e-12, t_eval=times).y
+def solve(fun, x0: np.ndarray, times: np.ndarray, rtol: float) -> np.ndarray:
+    """x at ``times`` from solve_ivp's RK23."""
+    return solve_ivp(fun, (0.0, times[-1]), x0, method="RK23", rtol=rtol, atol=1e-12,
+                     t_eval=times).y
+
+
+def setups(model, system) -> dict:
+    """The simulation paths of ``model`` (the linear one for a linear model only)."""
+    paths = {"python": reference_setup(model, system),
+             "compiled": compiled_model(model, system).setup(system)}
+    if system.tyre.slip_law == "linear":
+        paths["linear"] = linear_setup(model, system)
+    return paths
+
+
+def compare(model, system, x0, times, exact, fun, repeat: int) -> None:
+    """One row per path: per evaluation, run times, error, ratio at equal error."""
+    steering = model.state_names.index("psi_a")
+    initial = {"psi_a": x0[steering]}
+    paths = setups(model, system)
+
+    def runner(setup):
+        return lambda: integrate(setup, x0, duration=times[-1], samples=times.size,
+                                 steering=steering, accuracy=ACCURACY)
+
+    errors, evaluations = {}, {}
+    for name, setup in paths.items():
+        run = runner(setup)()
+        errors[name] = np.max(np.abs(run.states - exact))
+        evaluations[name] = run.derivative_evaluations
+    equal = {name: next(r for r in RTOLS
+                        if np.max(np.abs(solve(fun, x0, times, r) - exact)) <= error)
+             for name, error in errors.items()}
+    functions = [runner(setup) for setup in paths.values()]
+    functions += [lambda p=name: simulate(model, duration=times[-1], initial=initial,
+                                          system=system, path=p) for name in paths]
+    functions += [lambda r=rtol: solve(fun, x0, times, r) for rtol in equal.values()]
+    timed = best_each(functions, repeat)
+    n = len(paths)
+    for k, name in enumerate(paths):
+        run_time, call_time, ivp_time = timed[k], timed[n + k], timed[2 * n + k]
+        print(f"{system.name[:14]:14s} {model.tyre_name:16s} {name:8s} "
+              f"{run_time / evaluations[name] * 1e6:9.2f} {evaluations[name]:6d} "
+              f"{run_time:9.3f} {call_time:10.3f} {errors[name]:9.1e} {equal[name]:8.1e} "
+              f"{ivp_time:9.3f} {run_time / ivp_time:7.2f}")
 
 
 def main() -> None:
@@ -53,32 +103,38 @@ def main() -> None:
     parser.add_argument("--duration", type=float, default=2.0)
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
-    print(f"{'system':8s} {'tyre':17s} {'Simulator [s]':>13s} {'solve_ivp [s]':>13s} "
-          f"{'ratio':>6s} {'error Drake':>11s} {'error scipy':>11s} {'ratio, equal error':>18s}")
+    times = np.linspace(0.0, args.duration, 1001)
+    print(f"{'system':14s} {'tyre':16s} {'path':8s} {'eval [us]':>9s} {'evals':>6s} "
+          f"{'Simulator':>9s} {'simulate()':>10s} {'error':>9s} {'ivp rtol':>8s} "
+          f"{'ivp [s]':>9s} {'ratio':>7s}")
     for tyre in ("straight_tangent", "rigid_ring"):
-        model = build_front_axle(load_system("truck"), tyre)
+        system = load_system("truck")
+        model = build_front_axle(system, tyre)
         A = state_matrix(model)
         x0 = np.zeros(A.shape[0])
         x0[model.state_names.index("psi_a")] = STEERING
-        times = np.linspace(0.0, args.duration, 1001)
         exact = np.array([scipy.linalg.expm(A * t) @ x0 for t in times]).T
+        compare(model, system, x0, times, exact, lambda t, x, A=A: A @ x, args.repeat)
 
-        def drake_run(model=model, duration=args.duration):
-            return simulate(model, duration=duration, initial={"psi_a": STEERING},
-                            accuracy=ACCURACY)
+    system = load_system("truck", FIALA)
+    model = build_front_axle(system)
+    compiled = compiled_model(model, system)
+    x0 = np.zeros(len(model.state_names))
+    x0[model.state_names.index("psi_a")] = 0.02
+    reference = integrate(compiled.setup(system), x0, duration=args.duration,
+                          samples=times.size, steering=model.state_names.index("psi_a"),
+                          integrator="runge_kutta5", accuracy=1e-12).states
+    context = compiled.create_context(system)
 
-        drake_error = np.max(np.abs(np.array(list(drake_run().states.values())) - exact))
-        scipy_error = np.max(np.abs(solve(A, x0, times, ACCURACY) - exact))
-        equal = next(rtol for rtol in ACCURACY * 10.0 ** (np.arange(16, -17, -1) / 4)
-                     if np.max(np.abs(solve(A, x0, times, rtol) - exact)) <= drake_error)
-        drake, scipy_time, equal_time = best_each([
-            drake_run,
-            lambda A=A, x0=x0, times=times: solve(A, x0, times, ACCURACY),
-            lambda A=A, x0=x0, times=times, rtol=equal: solve(A, x0, times, rtol),
-        ], args.repeat)
-        print(f"{'truck':8s} {tyre:17s} {drake:13.3f} {scipy_time:13.3f} "
-              f"{drake / scipy_time:6.2f} {drake_error:11.1e} {scipy_error:11.1e} "
-              f"{drake / equal_time:18.2f}")
+    def derivatives(t, x):
+        context.SetContinuousState(x)
+        return compiled.diagram.EvalTimeDerivatives(context).CopyToVector()
+
+    compare(model, system, x0, times, reference, derivatives, args.repeat)
+    start = time.perf_counter()
+    rebuilt = build_compiled(model, with_values(system, {"axle.caster_deg": 4.0}))
+    print(f"rebuild of the compiled diagram for another geometry: "
+          f"{time.perf_counter() - start:.3f} s ({rebuilt.build_seconds:.3f} s in the build)")
 
 
 if __name__ == "__main__":
