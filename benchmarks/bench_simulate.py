@@ -81,9 +81,9 @@ def compare(model, system, x0, times, exact, fun, repeat: int) -> None:
         run = runner(setup)()
         errors[name] = np.max(np.abs(run.states - exact))
         evaluations[name] = run.derivative_evaluations
-    equal = {name: next(r for r in RTOLS
-                        if np.max(np.abs(solve(fun, x0, times, r) - exact)) <= error)
-             for name, error in errors.items()}
+    equal = {name: next((r for r in RTOLS
+                         if np.max(np.abs(solve(fun, x0, times, r) - exact)) <= error),
+                        RTOLS[-1]) for name, error in errors.items()}
     functions = [runner(setup) for setup in paths.values()]
     functions += [lambda p=name: simulate(model, duration=times[-1], initial=initial,
                                           system=system, path=p) for name in paths]

@@ -5,7 +5,9 @@
 At each speed the axle is simulated twice, from a small and from a large steering angle.
 The peak |psi_a| over the last window of each run brackets the stable limit cycle's
 amplitude from below and from above when the cycle attracts both; where both runs decay the
-axle is stable and the amplitude is zero.
+axle is stable and the amplitude is zero. The runs use the compiled diagram
+(:mod:`~shimmy_drake.nonlinear.compiled`): one build per model, the speed set in its
+Context, and no fit of the oscillation (which ``simulate`` adds).
 """
 
 import dataclasses
@@ -14,7 +16,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from shimmy_drake.diagrams import FrontAxleModel
-from shimmy_drake.nonlinear.simulation import simulate
+from shimmy_drake.nonlinear.compiled import compiled_model
 from shimmy_drake.parameters import with_values
 
 
@@ -45,14 +47,19 @@ def limit_cycle(model: FrontAxleModel, speed: float, *, small: float = 0.01,
                 accuracy: float = 1e-5) -> LimitCycle:
     """The limit cycle of ``model`` at ``speed`` [m/s], bracketed by two runs."""
     system = with_values(model.system, {"speed": speed})
+    compiled = compiled_model(model, system)
+    names = model.state_names
+    steering = names.index("psi_a")
     peaks = []
     for start in (small, large):
-        transient = simulate(model, duration=duration, initial={"psi_a": start},
-                             accuracy=accuracy, samples=int(200 * duration) + 1,
-                             system=system)
-        late = transient.time >= duration - window
-        peaks.append((float(np.max(np.abs(transient.states["psi_a"][late]))),
-                      float(np.max(np.abs(transient.states.get("y_a", np.zeros(1))[late])))))
+        state = np.zeros(len(names))
+        state[steering] = start
+        run = compiled.simulate(system, state, duration=duration, accuracy=accuracy,
+                                samples=int(200 * duration) + 1)
+        late = run.time >= duration - window
+        lateral = run.states[names.index("y_a")][late] if "y_a" in names else np.zeros(1)
+        peaks.append((float(np.max(np.abs(run.states[steering][late]))),
+                      float(np.max(np.abs(lateral)))))
     (psi_low, y_low), (psi_high, y_high) = peaks
     return LimitCycle(speed, psi_low, psi_high, y_low, y_high)
 
