@@ -1,0 +1,251 @@
+"""Pseudo-arclength continuation of periodic orbits from a Hopf point, with folds of cycles
+and period doublings detected (Seydel 2010, sec. 4.4-4.6, 7.6; Keller's pseudo-arclength).
+
+The unknowns are u = (x_0, T, p). A cycle solves the n + 1 equations
+
+    R(u) = phi_T(x_0; p) - x_0 = 0,   f(x_ref; p) . (x_0 - x_ref) = 0   (phase: a section
+                                                                       through x_ref)
+
+and the step adds tau . W (u - u_k) = ds, with tau the branch's unit tangent in the scaled
+variables W u (states in units of the Hopf eigenvector times ``amplitude_scale``, the
+period in T_Hopf, p in its range). The branch leaves the Hopf point along
+2 Re(q) with dp/drho = -a_2 / (d Re lambda / dp) and p predicted from the normal form
+(hopf.py). Newton's matrix [M - I, f(phi_T), dR/dp; f(x_ref); tau W] is the chord of the
+last converged cycle (M from the variational equations, dR/dp by a central difference of
+the flow); only the column f(phi_T) is refreshed per iteration, so an iteration costs one
+flow. A fold of cycles is a sign change of the tangent's p component, located by cubic
+Hermite interpolation of p(s); a period doubling is a sign change of det(M + I) (a real
+multiplier through -1).
+"""
+
+import dataclasses
+from collections.abc import Callable
+
+import numpy as np
+
+from shimmy_drake.nonlinear.hopf import HopfPoint
+from shimmy_drake.nonlinear.periodic_orbits import Cycle, flow, make_cycle, monodromy
+from shimmy_drake.nonlinear.vector_field import VectorField
+
+# Newton: iterations before the step is halved, and the relative difference step of dR/dp.
+_MAX_ITERATIONS = 12
+_PARAMETER_STEP = 1e-6
+
+
+@dataclasses.dataclass(frozen=True)
+class Special:
+    """A fold of cycles (``fold``) or a period doubling (``period_doubling``) at ``value``,
+    with the interpolated amplitudes of the cycle there."""
+
+    kind: str
+    value: float
+    amplitudes: dict[str, float]
+
+
+@dataclasses.dataclass
+class Branch:
+    """A branch of cycles from a Hopf point; ``tangent``, ``ds`` and ``weights`` let an
+    interrupted continuation resume from its last cycle."""
+
+    hopf: HopfPoint
+    bounds: tuple[float, float]
+    weights: np.ndarray
+    cycles: list[Cycle] = dataclasses.field(default_factory=list)
+    specials: list[Special] = dataclasses.field(default_factory=list)
+    tangent: np.ndarray | None = None
+    ds: float = 0.0
+    status: str = "running"  # or why it stopped
+
+    @property
+    def folds(self) -> list[Special]:
+        return [s for s in self.specials if s.kind == "fold"]
+
+
+def weights_for(hopf: HopfPoint, bounds: tuple[float, float],
+                amplitude_scale: float) -> np.ndarray:
+    """W: 1 / (|q_k| amplitude_scale) per state (floored at 1e-3 max|q|), 1 / T_Hopf,
+    1 / (range of p)."""
+    q = np.abs(hopf.eigenvector)
+    state = 1.0 / (np.maximum(q, 1e-3 * q.max()) * amplitude_scale)
+    return np.concatenate([state, [1.0 / hopf.period, 1.0 / abs(bounds[1] - bounds[0])]])
+
+
+def start_branch(field: VectorField, hopf: HopfPoint, bounds: tuple[float, float],
+                 amplitude_scale: float, ds: float) -> Branch:
+    """The branch at the Hopf point, its tangent along the eigenvector (no cycle yet)."""
+    weights = weights_for(hopf, bounds, amplitude_scale)
+    direction = np.concatenate([2.0 * hopf.eigenvector.real, [0.0],
+                                [-hopf.quadratic * hopf.omega / hopf.crossing]])
+    tangent = weights * direction
+    return Branch(hopf, bounds, weights, tangent=tangent / np.linalg.norm(tangent), ds=ds)
+
+
+def continue_branch(field: VectorField, branch: Branch, *, steps: int, ds_max: float,
+                    tolerance: float = 1e-8, max_amplitude: dict[str, float] | None = None,
+                    on_step: Callable[[Branch], None] | None = None) -> Branch:
+    """Add up to ``steps`` cycles to ``branch`` (new or resumed), stopping at the ends of
+    its bounds, at ``max_amplitude`` (state name -> limit) or back at an equilibrium."""
+    n, w = field.size, branch.weights
+    u, chord = _last_point(field, branch)
+    for _ in range(steps):
+        result = None
+        while result is None:
+            result = _step(field, branch, u, chord, tolerance)
+            if result is None:
+                branch.ds *= 0.5
+                chord = None  # a fresh Newton matrix at the next predictor
+                if branch.ds < 1e-6 * ds_max:
+                    branch.status = "step size underflow"
+                    return branch
+        u_new, end, iterations = result
+        M, orbit = monodromy(field, u_new[:n], u_new[n], u_new[-1])
+        chord = _newton_matrix(field, u_new, M, u_new[:n], end)
+        tangent = _tangent(chord, branch.tangent, w)
+        cycle = make_cycle(field, u_new[:n], u_new[n], u_new[-1], M, orbit)
+        lo, hi = min(branch.bounds), max(branch.bounds)
+        if not lo <= cycle.value <= hi:
+            branch.status = "left the parameter range"
+            break
+        previous = branch.cycles[-1] if branch.cycles else None
+        _detect(branch, previous, cycle, u, u_new, tangent, w)
+        branch.cycles.append(cycle)
+        branch.tangent, u = tangent, u_new
+        if iterations <= 4:
+            branch.ds = min(ds_max, 1.5 * branch.ds)
+        if on_step is not None:
+            on_step(branch)
+        if max_amplitude and any(cycle.amplitudes[k] > v for k, v in max_amplitude.items()):
+            branch.status = "reached the amplitude limit"
+            break
+        if previous is not None and _scaled_size(u_new, branch) < 0.05 * _scaled_size(
+                _point(previous), branch):
+            branch.status = "returned to the equilibrium"
+            break
+    else:
+        branch.status = "completed the steps"
+    return branch
+
+
+def _point(cycle: Cycle) -> np.ndarray:
+    return np.concatenate([cycle.state, [cycle.period, cycle.value]])
+
+
+def _scaled_size(u: np.ndarray, branch: Branch) -> float:
+    n = len(branch.hopf.state)
+    return float(np.linalg.norm(branch.weights[:n] * (u[:n] - branch.hopf.state)))
+
+
+def _last_point(field, branch: Branch):
+    """u of the last cycle (or of the Hopf point) and its Newton matrix (None at start)."""
+    if not branch.cycles:
+        return np.concatenate([branch.hopf.state, [branch.hopf.period, branch.hopf.value]]), None
+    u = _point(branch.cycles[-1])
+    n = field.size
+    return u, _newton_matrix(field, u, monodromy(field, u[:n], u[n], u[-1])[0], u[:n])
+
+
+def _predict(branch: Branch, u: np.ndarray) -> np.ndarray:
+    """u + ds tau (unscaled); from the Hopf point p follows the normal form instead."""
+    prediction = u + branch.ds * branch.tangent / branch.weights
+    hopf = branch.hopf
+    if not branch.cycles:
+        n = len(hopf.state)
+        # the offset is x = 2 rho Re(q e^{i theta}) at theta = 0
+        rho = np.linalg.norm(prediction[:n] - hopf.state) / (
+            2.0 * np.linalg.norm(hopf.eigenvector.real))
+        prediction[-1] = hopf.value - hopf.omega * (hopf.quadratic * rho + hopf.l1 * rho**2) \
+            / hopf.crossing
+    return prediction
+
+
+def _step(field, branch: Branch, u: np.ndarray, chord, tolerance: float):
+    """Newton's chord iteration from the predictor: (u, iterations), or None."""
+    n, w = field.size, branch.weights
+    v = _predict(branch, u)
+    x_ref = v[:n].copy()
+    f_ref = field.f(x_ref, v[-1])
+    matrix = _newton_matrix(field, v, None, x_ref) if chord is None else chord.copy()
+    matrix[n, :n] = f_ref
+    matrix[n + 1] = branch.tangent * w
+    previous_norm = np.inf
+    for iteration in range(1, _MAX_ITERATIONS + 1):
+        try:
+            end = flow(field, v[:n], v[n], v[-1])
+        except ArithmeticError:
+            return None
+        residual = np.concatenate([end - v[:n], [f_ref @ (v[:n] - x_ref)],
+                                   [branch.tangent @ (w * (v - u)) - branch.ds]])
+        size = max(np.max(np.abs(w[:n] * (v[:n] - branch.hopf.state))), 1e-300)
+        norm = np.max(np.abs(w[:n] * residual[:n])) / size
+        if norm < tolerance and iteration > 1:
+            return v, end, iteration
+        if norm > 2.0 * previous_norm and iteration > 2:
+            return None
+        previous_norm = norm
+        matrix[:n, n] = field.f(end, v[-1])
+        v = v - np.linalg.solve(matrix, residual)
+    return None
+
+
+def _newton_matrix(field, u: np.ndarray, M: np.ndarray | None, x_ref: np.ndarray,
+                   end: np.ndarray | None = None):
+    """[M - I, f(phi_T), dR/dp; f(x_ref), 0, 0; (arclength row, set by the caller)], dR/dp
+    by a forward difference (its error, ~ tolerance / step = 1e-4, only slows the chord)."""
+    n = field.size
+    x0, period, p = u[:n], u[n], u[-1]
+    if M is None:
+        M = monodromy(field, x0, period, p)[0]
+    if end is None:
+        end = flow(field, x0, period, p)
+    h = _PARAMETER_STEP * max(1.0, abs(p))
+    dR_dp = (flow(field, x0, period, p + h) - end) / h
+    matrix = np.zeros((n + 2, n + 2))
+    matrix[:n, :n] = M - np.eye(n)
+    matrix[:n, n] = field.f(end, p)
+    matrix[:n, -1] = dR_dp
+    matrix[n, :n] = field.f(x_ref, p)
+    return matrix
+
+
+def _tangent(matrix: np.ndarray, previous: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """The unit tangent (scaled) of the n + 1 equations, oriented along ``previous``."""
+    system = matrix.copy()
+    system[-1] = previous * w
+    rhs = np.zeros(len(w))
+    rhs[-1] = 1.0
+    tangent = w * np.linalg.solve(system, rhs)
+    tangent /= np.linalg.norm(tangent)
+    return tangent if tangent @ previous > 0 else -tangent
+
+
+def _detect(branch: Branch, previous: Cycle | None, cycle: Cycle, u, u_new, tangent, w):
+    """Append a fold of cycles or a period doubling between the last two cycles."""
+    if previous is None:
+        return
+    ds = float(np.linalg.norm(w * (u_new - u)))
+    if np.sign(branch.tangent[-1]) * np.sign(tangent[-1]) < 0:
+        t, value = _hermite_extremum(ds, previous.value, cycle.value,
+                                     branch.tangent[-1] / w[-1], tangent[-1] / w[-1])
+        branch.specials.append(Special("fold", value, _between(previous, cycle, t)))
+    before, after = (np.real(np.prod(c.multipliers + 1.0)) for c in (previous, cycle))
+    if before * after < 0:
+        t = before / (before - after)
+        branch.specials.append(Special("period_doubling",
+                                       previous.value + t * (cycle.value - previous.value),
+                                       _between(previous, cycle, t)))
+
+
+def _between(a: Cycle, b: Cycle, t: float) -> dict[str, float]:
+    return {k: (1.0 - t) * a.amplitudes[k] + t * b.amplitudes[k] for k in a.amplitudes}
+
+
+def _hermite_extremum(h, p0, p1, d0, d1) -> tuple[float, float]:
+    """(t, p) at the extremum of the cubic with p(0) = p0, p(h) = p1, p'(0) = d0,
+    p'(h) = d1, t = s / h in [0, 1]."""
+    a = 2 * p0 - 2 * p1 + h * d0 + h * d1
+    b = -3 * p0 + 3 * p1 - 2 * h * d0 - h * d1
+    c = h * d0
+    roots = np.roots([3 * a, 2 * b, c]) if abs(a) > 1e-14 * abs(c) else np.array([-c / (2 * b)])
+    real = roots[np.isreal(roots)].real
+    t = float(real[np.argmin(np.abs(real - 0.5))]) if real.size else d0 / (d0 - d1)
+    return t, float(((a * t + b) * t + c) * t + p0)
