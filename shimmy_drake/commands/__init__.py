@@ -20,6 +20,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
                             "and 3.4"),
     "fit": ("measured", "fit tyre parameters to measured frequency responses (thesis "
                         "appendix C)"),
+    "bifurcation": ("bifurcation", "limit cycles by numerical continuation: Hopf points with "
+                                   "l1, branches, folds, the two-parameter Hopf curve"),
     "ring": ("ring", "in-plane flexible ring tyre: Campbell diagram, free and forced response "
                      "(La Paglia et al.)"),
     "study": ("study", "Monte Carlo, sensitivity, grid or nonlinear map study on Dask"),

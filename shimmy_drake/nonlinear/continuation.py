@@ -11,9 +11,9 @@ variables W u (states in units of the Hopf eigenvector times ``amplitude_scale``
 period in T_Hopf, p in its range). The branch leaves the Hopf point along
 2 Re(q) with dp/drho = -a_2 / (d Re lambda / dp) and p predicted from the normal form
 (hopf.py). Newton's matrix [M - I, f(phi_T), dR/dp; f(x_ref); tau W] is the chord of the
-last converged cycle (M from the variational equations, dR/dp by a central difference of
-the flow); only the column f(phi_T) is refreshed per iteration, so an iteration costs one
-flow. A fold of cycles is a sign change of the tangent's p component, located by cubic
+last converged cycle (M from the variational equations, dR/dp by a forward difference of
+the flow), improved by Broyden's rank-one update after each iteration, so an iteration
+costs one flow. A fold of cycles is a sign change of the tangent's p component, located by cubic
 Hermite interpolation of p(s); a period doubling is a sign change of det(M + I) (a real
 multiplier through -1).
 """
@@ -159,7 +159,8 @@ def _predict(branch: Branch, u: np.ndarray) -> np.ndarray:
 
 
 def _step(field, branch: Branch, u: np.ndarray, chord, tolerance: float):
-    """Newton's chord iteration from the predictor: (u, iterations), or None."""
+    """Broyden's iteration from the predictor, started on the chord: (u, phi_T(x_0),
+    iterations), or None."""
     n, w = field.size, branch.weights
     v = _predict(branch, u)
     x_ref = v[:n].copy()
@@ -181,9 +182,14 @@ def _step(field, branch: Branch, u: np.ndarray, chord, tolerance: float):
             return v, end, iteration
         if norm > 2.0 * previous_norm and iteration > 2:
             return None
-        previous_norm = norm
-        matrix[:n, n] = field.f(end, v[-1])
-        v = v - np.linalg.solve(matrix, residual)
+        if iteration == 1:
+            matrix[:n, n] = field.f(end, v[-1])
+        else:  # Broyden's update of the chord with the last step's secant
+            change = residual - last_residual
+            matrix += np.outer(change - matrix @ step, step) / (step @ step)
+        previous_norm, last_residual = norm, residual
+        step = -np.linalg.solve(matrix, residual)
+        v = v + step
     return None
 
 

@@ -71,7 +71,8 @@ def hopf_curve(field: VectorField, keys: tuple[str, str], start: tuple[float, fl
     points = np.array(ordered) * scale
     hopf = [hopf_point(Slice(field, point, 0), point[0]) for point in points]
     bautin = []
-    for (a, ha), (b, hb) in zip(zip(points, hopf), zip(points[1:], hopf[1:]), strict=False):
+    for k in range(len(points) - 1):
+        (a, ha), (b, hb) = (points[k], hopf[k]), (points[k + 1], hopf[k + 1])
         la, lb = _leading(ha), _leading(hb)
         if la * lb < 0:
             t = la / (la - lb)

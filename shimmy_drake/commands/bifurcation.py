@@ -1,0 +1,237 @@
+"""The ``shimmy-drake bifurcation`` command: Hopf points of the straight-running axle with
+their first Lyapunov coefficient, the branches of limit cycles from them by continuation
+(amplitude, period, Floquet stability, folds), and with ``--two`` the Hopf curve in two
+parameters over the linear stability map; as JSON, or as PNG and CSV files. Resumable."""
+
+import argparse
+import json
+from pathlib import Path
+
+from shimmy_drake.commands.common import (
+    Command,
+    emit,
+    load,
+    output_options,
+    positive,
+    system_options,
+)
+from shimmy_drake.errors import ShimmyError
+
+# The largest steering amplitude followed [rad]: the small-angle range of the models
+# (nonlinear/simulation.py).
+_MAX_STEERING = 0.5
+# A step of 1 in the scaled arclength is a steering amplitude change of about this [rad].
+_AMPLITUDE_SCALE = 0.1
+
+
+def arguments(parser: argparse.ArgumentParser) -> None:
+    system_options(parser, speed=False, default="truck")
+    parser.add_argument("--tyre", default="straight_tangent",
+                        help="tyre model (default: straight_tangent)")
+    parser.add_argument("--param", required=True, metavar="KEY=START:STOP[:N]",
+                        help="continuation parameter (a key or speed) and its range; N grid "
+                             "points locate the Hopf points (default 36)")
+    parser.add_argument("--two", metavar="KEY=START:STOP[:N]",
+                        help="second parameter: the Hopf curve in (param, two) over an N x N "
+                             "linear map (default 41)")
+    parser.add_argument("--steps", type=int, default=50,
+                        help="continuation steps per branch (default: 50)")
+    parser.add_argument("--ds", type=float, default=0.5,
+                        help="largest scaled arclength step (default: 0.5, about 0.01 rad "
+                             "of steering amplitude)")
+    parser.add_argument("--resume", action="store_true",
+                        help="continue an interrupted run from bifurcation_<tyre>.partial.json")
+    output_options(parser, json_help="print one JSON document (bifurcation.schema.json)")
+
+
+def _axis(text: str, option: str, system, count: int):
+    from shimmy_drake.commands.maps import parse_axis
+
+    grid = text if text.count(":") == 2 else f"{text}:{count}"
+    return parse_axis(grid, option, system)
+
+
+def run(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from shimmy_drake.diagrams import build_front_axle
+    from shimmy_drake.io.output import write_text
+    from shimmy_drake.io.progress import Progress
+    from shimmy_drake.nonlinear.branch_state import branch_data, branch_from
+    from shimmy_drake.nonlinear.continuation import continue_branch, start_branch
+    from shimmy_drake.nonlinear.hopf import equilibrium, hopf_points
+    from shimmy_drake.nonlinear.vector_field import axle_vector_field
+    from shimmy_drake.tyres import all_tyre_names
+
+    if args.tyre not in all_tyre_names():
+        raise ShimmyError(f"--tyre {args.tyre}: not a tyre model; choose one of "
+                          f"{', '.join(all_tyre_names())}")
+    positive(args.steps, "--steps", "continuation steps")
+    positive(args.ds, "--ds", "scaled arclength")
+    system = load(args)
+    key, grid = _axis(args.param, "--param", system, 36)
+    model = build_front_axle(system, args.tyre)
+    if "psi_a" not in model.state_names:
+        raise ShimmyError(f"--system {args.system}: bifurcation needs a steered axle "
+                          "(state psi_a)")
+    field = axle_vector_field(model, key, system)
+    bounds = (float(grid[0]), float(grid[-1]))
+    rates = [np.max(np.linalg.eigvals(field.jacobian(equilibrium(field, v), v)[1]).real)
+             for v in grid]
+    hopf = hopf_points(field, grid)
+    partial = Path(args.out) / f"bifurcation_{args.tyre}.partial.json"
+    signature = {"system": system.name, "overrides": args.overrides, "tyre": args.tyre,
+                 "param": args.param, "steps": args.steps, "ds": args.ds}
+    saved = _resumed(partial, signature) if args.resume else []
+    progress = Progress(f"bifurcation {args.tyre}", max(1, args.steps * len(hopf)))
+    branches = []
+    for k, h in enumerate(hopf):
+        branch = branch_from(saved[k]) if k < len(saved) else None
+        if branch is None:
+            q_psi = abs(h.eigenvector[model.state_names.index("psi_a")])
+            branch = start_branch(field, h, bounds, _AMPLITUDE_SCALE / (2.0 * q_psi), 0.02)
+        branches.append(branch)
+        done = len(branch.cycles)
+        progress.advance(done)
+
+        def save(b, branches=branches):
+            progress.advance()
+            write_text(partial, json.dumps({"signature": signature, "branches": [
+                branch_data(x) for x in branches]}))
+
+        if branch.status == "running" and done < args.steps:
+            continue_branch(field, branch, steps=args.steps - done, ds_max=args.ds,
+                            max_amplitude={"psi_a": _MAX_STEERING}, on_step=save)
+        progress.advance(max(0, args.steps - len(branch.cycles)))
+    result = {"key": key, "grid": grid, "stable": [r < 0 for r in rates], "hopf": hopf,
+              "branches": branches}
+    if args.two:
+        result["two"] = _two_parameter(args, system, model, key, bounds, hopf)
+    if partial.exists():
+        partial.unlink()
+    return emit(args, lambda: document(result), lambda: write(result, system, args))
+
+
+def _resumed(partial: Path, signature: dict) -> list[dict]:
+    if not partial.exists():
+        return []
+    try:
+        saved = json.loads(partial.read_text())
+    except (OSError, ValueError) as error:
+        raise ShimmyError(f"--resume {partial}: not a partial bifurcation file") from error
+    if saved.get("signature") != signature:
+        raise ShimmyError(f"--resume {partial}: made with other options "
+                          f"({saved.get('signature')}); rerun without --resume")
+    return saved["branches"]
+
+
+def _two_parameter(args, system, model, key, bounds, hopf):
+    """The Hopf curve through the first Hopf point in (key, --two) and the linear map."""
+    import numpy as np
+
+    from shimmy_drake.analysis.maps import stability_map
+    from shimmy_drake.nonlinear.two_parameter import hopf_curve
+    from shimmy_drake.nonlinear.vector_field import axle_vector_field
+    from shimmy_drake.parameters import value_of
+
+    key2, grid2 = _axis(args.two, "--two", system, 41)
+    if key2 == key:
+        raise ShimmyError(f"--two {args.two}: the second parameter must differ from --param")
+    start2 = float(system.speed if key2 == "speed" else value_of(system, key2))
+    if not min(grid2) <= start2 <= max(grid2):
+        raise ShimmyError(f"--two {args.two}: the system's {key2} = {start2:g} must lie in "
+                          "the range (the Hopf curve starts there)")
+    if not hopf:
+        raise ShimmyError(f"--two: no Hopf point in --param {args.param} to start from")
+    field = axle_vector_field(model, (key, key2), system)
+    curve = hopf_curve(field, (key, key2), (hopf[0].value, start2),
+                       [bounds, (float(grid2[0]), float(grid2[-1]))])
+    axis1 = (key, np.linspace(bounds[0], bounds[1], len(grid2)))
+    linear_map = stability_map(model, axis1, (key2, grid2))
+    return curve, linear_map
+
+
+def document(result: dict) -> dict:
+    """The JSON of ``bifurcation --json`` (tests/contract/bifurcation.schema.json)."""
+    import numpy as np
+
+    branches, folds = [], []
+    for k, b in enumerate(result["branches"]):
+        names = list(b.cycles[0].amplitudes) if b.cycles else ["psi_a"]
+        branches.append({
+            "kind": "periodic", "hopf": k, "status": b.status,
+            "values": [c.value for c in b.cycles],
+            "amplitude": {n: [c.amplitudes[n] for c in b.cycles] for n in names},
+            "period": [c.period for c in b.cycles],
+            "stable": [c.stable for c in b.cycles],
+            "largest_multiplier": [float(np.max(np.abs(c.nontrivial_multipliers)))
+                                   for c in b.cycles],
+            "trivial_multiplier_error": [abs(c.trivial_multiplier - 1.0) for c in b.cycles]})
+        folds += [{"value": f.value, "amplitude_psi_a": f.amplitudes["psi_a"], "branch": k}
+                  for f in b.folds]
+    doc = {
+        "param": {"key": result["key"], "start": float(result["grid"][0]),
+                  "stop": float(result["grid"][-1])},
+        "equilibria": {"values": [float(v) for v in result["grid"]],
+                       "stable": [bool(s) for s in result["stable"]]},
+        "hopf": [{"value": h.value, "frequency_hz": h.frequency_hz, "l1": h.l1,
+                  "quadratic": h.quadratic, "criticality": h.criticality,
+                  "period": h.period} for h in result["hopf"]],
+        "branches": branches, "folds": folds,
+        "period_doublings": [{"value": s.value, "branch": k}
+                             for k, b in enumerate(result["branches"])
+                             for s in b.specials if s.kind == "period_doubling"],
+    }
+    if "two" in result:
+        curve, _ = result["two"]
+        doc["two_parameter"] = [{
+            "kind": "hopf", "keys": list(curve.keys), "points": curve.points.tolist(),
+            "l1": [h.l1 for h in curve.hopf], "quadratic": [h.quadratic for h in curve.hopf],
+            "criticality": [h.criticality for h in curve.hopf],
+            "bautin": [list(b) for b in curve.bautin]}]
+    return doc
+
+
+def write(result: dict, system, args) -> list[Path]:
+    """bifurcation_<tyre>.png, one CSV per branch, the Hopf points' CSV, and with --two
+    bifurcation_<tyre>_two.png and its CSV."""
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from shimmy_drake.io.output import save_figure, write_csv
+    from shimmy_drake.plots.bifurcation import plot_bifurcation, plot_hopf_curve
+    from shimmy_drake.tyres import tyre_label
+
+    out, tyre = Path(args.out), args.tyre
+    law = getattr(system.tyre, "slip_law", "linear")
+    paths = [write_csv(out / f"bifurcation_{tyre}_hopf.csv",
+                       ["value", "frequency_hz", "l1", "quadratic", "criticality"],
+                       [[h.value, h.frequency_hz, h.l1, h.quadratic, h.criticality]
+                        for h in result["hopf"]])]
+    for k, b in enumerate(result["branches"]):
+        names = list(b.cycles[0].amplitudes) if b.cycles else []
+        paths.append(write_csv(
+            out / f"bifurcation_{tyre}_branch{k + 1}.csv",
+            [result["key"], "period_s", *[f"amplitude_{n}" for n in names], "stable",
+             "largest_multiplier"],
+            [[c.value, c.period, *[c.amplitudes[n] for n in names], c.stable,
+              float(np.max(np.abs(c.nontrivial_multipliers)))] for c in b.cycles]))
+    title = (f"{system.name}: limit cycles by continuation\n{tyre_label(tyre)} tyre, "
+             f"{law} slip law")
+    figure = plot_bifurcation(result["key"], (result["grid"], np.array(result["stable"])),
+                              result["hopf"], result["branches"], title)
+    paths.append(save_figure(figure, out / f"bifurcation_{tyre}.png"))
+    plt.close(figure)
+    if "two" in result:
+        curve, linear_map = result["two"]
+        paths.append(write_csv(out / f"bifurcation_{tyre}_hopf_curve.csv",
+                               [*curve.keys, "frequency_hz", "l1", "quadratic", "criticality"],
+                               [[*p, h.frequency_hz, h.l1, h.quadratic, h.criticality]
+                                for p, h in zip(curve.points, curve.hopf, strict=True)]))
+        figure = plot_hopf_curve(curve, linear_map, system)
+        paths.append(save_figure(figure, out / f"bifurcation_{tyre}_two.png"))
+        plt.close(figure)
+    return paths
+
+
+COMMANDS = {"bifurcation": Command(arguments, run)}

@@ -1,0 +1,66 @@
+"""Hopf points, l1, cycles, Floquet multipliers and folds on a system with a known normal
+form (tests/normal_form.py): every expected value is the closed form written there."""
+
+import math
+
+import numpy as np
+import pytest
+from normal_form import normal_form_field
+
+from shimmy_drake.nonlinear.continuation import continue_branch, start_branch
+from shimmy_drake.nonlinear.hopf import hopf_points
+
+GRID = np.linspace(-0.7, 0.9, 5)  # mu; the Hopf point is at mu = 0
+
+
+@pytest.mark.parametrize(("omega", "a", "b", "c"), [
+    (1.0, -1.0, 0.0, 0.0), (3.0, 0.7, -1.0, 0.0), (2.0, -0.3, 0.4, 0.0), (2.0, 0.4, 0.0, -0.5)])
+def test_hopf_point_frequency_and_lyapunov_coefficients(omega, a, b, c):
+    (hopf,) = hopf_points(normal_form_field(omega, a, b, c), GRID)
+    assert hopf.value == pytest.approx(0.0, abs=1e-12)
+    assert hopf.omega == pytest.approx(omega, rel=1e-12)
+    assert hopf.crossing == pytest.approx(1.0, rel=1e-6)  # d Re(lambda) / d mu
+    assert hopf.quadratic == pytest.approx(math.sqrt(2.0) * c / omega, abs=1e-9)
+    assert hopf.l1 == pytest.approx(2.0 * a / omega, rel=1e-6, abs=1e-9)
+    leading = c if c != 0.0 else a
+    assert hopf.criticality == ("supercritical" if leading < 0 else "subcritical")
+
+
+def _branch(omega, a, b, bounds, steps, ds_max):
+    field = normal_form_field(omega, a, b)
+    (hopf,) = hopf_points(field, GRID)
+    branch = start_branch(field, hopf, bounds, 0.5, 0.05)
+    return continue_branch(field, branch, steps=steps, ds_max=ds_max,
+                           max_amplitude={"x": 1.2})
+
+
+def test_supercritical_branch_amplitude_period_and_multipliers():
+    omega, a = 2.0, -1.5
+    branch = _branch(omega, a, 0.0, (-0.5, 1.0), steps=12, ds_max=0.4)
+    assert len(branch.cycles) >= 8
+    for cycle in branch.cycles:
+        r = cycle.amplitudes["x"]
+        assert r == pytest.approx(math.sqrt(-cycle.value / a), rel=1e-6)  # amplitude law
+        assert cycle.amplitudes["y"] == pytest.approx(r, rel=1e-6)
+        assert cycle.period == pytest.approx(2 * math.pi / omega, rel=1e-9)
+        assert abs(cycle.trivial_multiplier - 1.0) < 1e-6
+        (multiplier,) = cycle.nontrivial_multipliers
+        assert multiplier.real == pytest.approx(
+            math.exp(2 * math.pi / omega * 2 * a * r * r), rel=1e-6)
+        assert cycle.stable
+    assert branch.cycles[-1].amplitudes["x"] > 0.5
+    assert not branch.folds
+
+
+def test_subcritical_branch_with_quintic_term_folds_at_the_closed_form():
+    omega, a, b = 3.0, 0.8, -1.3
+    branch = _branch(omega, a, b, (-0.5, 0.5), steps=25, ds_max=0.3)
+    (fold,) = branch.folds
+    assert fold.value == pytest.approx(a * a / (4 * b), abs=1e-5)
+    assert fold.amplitudes["x"] == pytest.approx(math.sqrt(-a / (2 * b)), rel=2e-3)
+    r_fold = math.sqrt(-a / (2 * b))
+    for cycle in branch.cycles:  # unstable below the fold's amplitude, stable above
+        r = cycle.amplitudes["x"]
+        assert cycle.value + a * r * r + b * r**4 == pytest.approx(0.0, abs=1e-7)
+        if abs(r - r_fold) > 0.02:
+            assert cycle.stable == (r > r_fold)
