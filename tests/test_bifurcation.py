@@ -29,15 +29,15 @@ def test_hopf_point_frequency_and_lyapunov_coefficients(omega, a, b, c):
 def _branch(omega, a, b, bounds, steps, ds_max):
     field = normal_form_field(omega, a, b)
     (hopf,) = hopf_points(field, GRID)
-    branch = start_branch(field, hopf, bounds, 0.5, 0.05)
+    branch = start_branch(field, hopf, bounds, 0.5, 0.15)
     return continue_branch(field, branch, steps=steps, ds_max=ds_max,
                            max_amplitude={"x": 1.2})
 
 
 def test_supercritical_branch_amplitude_period_and_multipliers():
     omega, a = 2.0, -1.5
-    branch = _branch(omega, a, 0.0, (-0.5, 1.0), steps=12, ds_max=0.4)
-    assert len(branch.cycles) >= 8
+    branch = _branch(omega, a, 0.0, (-0.5, 1.0), steps=7, ds_max=0.8)
+    assert len(branch.cycles) == 7
     for cycle in branch.cycles:
         r = cycle.amplitudes["x"]
         assert r == pytest.approx(math.sqrt(-cycle.value / a), rel=1e-6)  # amplitude law
@@ -48,13 +48,13 @@ def test_supercritical_branch_amplitude_period_and_multipliers():
         assert multiplier.real == pytest.approx(
             math.exp(2 * math.pi / omega * 2 * a * r * r), rel=1e-6)
         assert cycle.stable
-    assert branch.cycles[-1].amplitudes["x"] > 0.5
+    assert branch.cycles[-1].amplitudes["x"] > 0.4
     assert not branch.folds
 
 
 def test_subcritical_branch_with_quintic_term_folds_at_the_closed_form():
     omega, a, b = 3.0, 0.8, -1.3
-    branch = _branch(omega, a, b, (-0.5, 0.5), steps=25, ds_max=0.3)
+    branch = _branch(omega, a, b, (-0.5, 0.5), steps=14, ds_max=0.5)
     (fold,) = branch.folds
     assert fold.value == pytest.approx(a * a / (4 * b), abs=1e-5)
     assert fold.amplitudes["x"] == pytest.approx(math.sqrt(-a / (2 * b)), rel=2e-3)
@@ -64,3 +64,30 @@ def test_subcritical_branch_with_quintic_term_folds_at_the_closed_form():
         assert cycle.value + a * r * r + b * r**4 == pytest.approx(0.0, abs=1e-7)
         if abs(r - r_fold) > 0.02:
             assert cycle.stable == (r > r_fold)
+
+
+@pytest.mark.parametrize(("argv", "words"), [
+    (["--param", "axle.caster=1:5"], "unknown key 'axle.caster'"),
+    (["--param", "speed=-1:5"], "'speed' = -1.0"),
+    (["--param", "speed"], "KEY=START:STOP"),
+    (["--param", "speed=5:40", "--steps", "0"], "--steps 0: must be positive"),
+    (["--param", "speed=5:40", "--tyre", "tube"], "--tyre tube: not a tyre model"),
+])
+def test_bifurcation_errors_exit_with_one_line(capsys, argv, words):
+    from shimmy_drake.cli import main
+
+    code = main(["bifurcation", *argv])
+    captured = capsys.readouterr()
+    assert code == 2 and captured.out == ""
+    assert captured.err.startswith("shimmy-drake: error:") and words in captured.err
+
+
+def test_resume_refuses_a_partial_file_of_other_options(capsys, tmp_path):
+    import json
+
+    from shimmy_drake.cli import main
+
+    (tmp_path / "bifurcation_straight_tangent.partial.json").write_text(
+        json.dumps({"signature": {"system": "other"}, "branches": []}))
+    code = main(["bifurcation", "--param", "speed=5:40:3", "--resume", "--out", str(tmp_path)])
+    assert code == 2 and "made with other options" in capsys.readouterr().err

@@ -2,13 +2,17 @@
 critical-speed machinery (analysis/sweep.py), the normal form's leading-order amplitude,
 Drake's Simulator started on the cycle, and the grid stability map."""
 
+import json
 import math
+from pathlib import Path
 
+import jsonschema
 import numpy as np
 import pytest
 
 from shimmy_drake.analysis.maps import stability_map
 from shimmy_drake.analysis.sweep import critical_speeds
+from shimmy_drake.commands.bifurcation import document
 from shimmy_drake.diagrams import build_front_axle
 from shimmy_drake.nonlinear.continuation import continue_branch, start_branch
 from shimmy_drake.nonlinear.hopf import hopf_points
@@ -108,3 +112,17 @@ def test_two_parameter_hopf_curve_lies_on_the_grid_maps_boundary(truck):
                       & (dense[:, 1] >= casters[j]) & (dense[:, 1] <= casters[j + 1]))
             assert inside.any(), f"boundary cell at V {speeds[i]:.3g}, eps {casters[j]:.3g}"
     assert boundary >= len(casters) - 1
+
+
+def test_json_document_follows_the_contract(truck_branch):
+    grid = np.linspace(5.0, 40.0, 8)
+    result = {"key": "speed", "grid": grid, "stable": [v < truck_branch.hopf.value for v in grid],
+              "hopf": [truck_branch.hopf], "branches": [truck_branch]}
+    doc = json.loads(json.dumps(document(result)))
+    schema = json.loads((Path(__file__).parent / "contract" /
+                         "bifurcation.schema.json").read_text())
+    jsonschema.validate(doc, schema)
+    assert doc["hopf"][0]["criticality"] == "supercritical"
+    assert doc["branches"][0]["amplitude"]["psi_a"] == [
+        c.amplitudes["psi_a"] for c in truck_branch.cycles]
+    assert doc["folds"] == []

@@ -47,8 +47,9 @@ def arguments(parser: argparse.ArgumentParser) -> None:
 def _axis(text: str, option: str, system, count: int):
     from shimmy_drake.commands.maps import parse_axis
 
-    grid = text if text.count(":") == 2 else f"{text}:{count}"
-    return parse_axis(grid, option, system)
+    _, sep, grid = text.partition("=")
+    return parse_axis(f"{text}:{count}" if sep and grid.count(":") == 1 else text, option,
+                      system)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -103,8 +104,14 @@ def run(args: argparse.Namespace) -> int:
             continue_branch(field, branch, steps=args.steps - done, ds_max=args.ds,
                             max_amplitude={"psi_a": _MAX_STEERING}, on_step=save)
         progress.advance(max(0, args.steps - len(branch.cycles)))
-    result = {"key": key, "grid": grid, "stable": [r < 0 for r in rates], "hopf": hopf,
-              "branches": branches}
+    # The equilibria's stability changes at the Hopf points: they join the grid, each with
+    # the stability of the grid point after it.
+    values = np.concatenate([grid, [h.value for h in hopf]])
+    stable = np.concatenate([np.array(rates) < 0,
+                             [rates[int(np.searchsorted(grid, h.value))] < 0 for h in hopf]])
+    order = np.argsort(values, kind="stable")
+    result = {"key": key, "grid": values[order], "stable": stable[order].tolist(),
+              "hopf": hopf, "branches": branches}
     if args.two:
         result["two"] = _two_parameter(args, system, model, key, bounds, hopf)
     if partial.exists():

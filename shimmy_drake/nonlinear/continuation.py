@@ -13,8 +13,9 @@ period in T_Hopf, p in its range). The branch leaves the Hopf point along
 (hopf.py). Newton's matrix [M - I, f(phi_T), dR/dp; f(x_ref); tau W] is the chord of the
 last converged cycle (M from the variational equations, dR/dp by a forward difference of
 the flow), improved by Broyden's rank-one update after each iteration, so an iteration
-costs one flow. A fold of cycles is a sign change of the tangent's p component, located by cubic
-Hermite interpolation of p(s); a period doubling is a sign change of det(M + I) (a real
+costs one flow. A fold of cycles is a sign change of the tangent's p component; the step across it
+is shortened until it is short, and the fold located by cubic Hermite interpolation of
+p(s); a period doubling is a sign change of det(M + I) (a real
 multiplier through -1).
 """
 
@@ -82,26 +83,20 @@ def start_branch(field: VectorField, hopf: HopfPoint, bounds: tuple[float, float
 
 def continue_branch(field: VectorField, branch: Branch, *, steps: int, ds_max: float,
                     tolerance: float = 1e-8, max_amplitude: dict[str, float] | None = None,
+                    fold_resolution: float = 0.02,
                     on_step: Callable[[Branch], None] | None = None) -> Branch:
     """Add up to ``steps`` cycles to ``branch`` (new or resumed), stopping at the ends of
-    its bounds, at ``max_amplitude`` (state name -> limit) or back at an equilibrium."""
-    n, w = field.size, branch.weights
+    its bounds, at ``max_amplitude`` (state name -> limit) or back at an equilibrium. A
+    step across a fold longer than ``fold_resolution`` (scaled arclength) is redone with a
+    quarter of its length, so that the fold is interpolated over a short step."""
+    w = branch.weights
     u, chord = _last_point(field, branch)
     for _ in range(steps):
-        result = None
-        while result is None:
-            result = _step(field, branch, u, chord, tolerance)
-            if result is None:
-                branch.ds *= 0.5
-                chord = None  # a fresh Newton matrix at the next predictor
-                if branch.ds < 1e-6 * ds_max:
-                    branch.status = "step size underflow"
-                    return branch
-        u_new, end, iterations = result
-        M, orbit = monodromy(field, u_new[:n], u_new[n], u_new[-1])
-        chord = _newton_matrix(field, u_new, M, u_new[:n], end)
-        tangent = _tangent(chord, branch.tangent, w)
-        cycle = make_cycle(field, u_new[:n], u_new[n], u_new[-1], M, orbit)
+        found = _next_cycle(field, branch, u, chord, tolerance, ds_max, fold_resolution)
+        if found is None:
+            branch.status = "step size underflow"
+            return branch
+        u_new, tangent, chord, cycle, iterations = found
         lo, hi = min(branch.bounds), max(branch.bounds)
         if not lo <= cycle.value <= hi:
             branch.status = "left the parameter range"
@@ -124,6 +119,30 @@ def continue_branch(field: VectorField, branch: Branch, *, steps: int, ds_max: f
     else:
         branch.status = "completed the steps"
     return branch
+
+
+def _next_cycle(field, branch: Branch, u, chord, tolerance, ds_max, fold_resolution):
+    """The next converged cycle: (u, tangent, Newton matrix, cycle, iterations), the step
+    halved where Newton fails and quartered where it jumps a fold; None on underflow."""
+    n, w = field.size, branch.weights
+    while branch.ds >= 1e-6 * ds_max:
+        result = _step(field, branch, u, chord, tolerance)
+        if result is None:
+            branch.ds *= 0.5
+            chord = None  # a fresh Newton matrix at the next predictor
+            continue
+        u_new, end, iterations = result
+        M, orbit = monodromy(field, u_new[:n], u_new[n], u_new[-1])
+        new_chord = _newton_matrix(field, u_new, M, u_new[:n], end)
+        tangent = _tangent(new_chord, branch.tangent, w)
+        length = float(np.linalg.norm(w * (u_new - u)))
+        if branch.cycles and tangent[-1] * branch.tangent[-1] < 0 and \
+                length > fold_resolution:  # a fold inside a long step: step again, shorter
+            branch.ds = 0.25 * length
+            continue
+        cycle = make_cycle(field, u_new[:n], u_new[n], u_new[-1], M, orbit)
+        return u_new, tangent, new_chord, cycle, iterations
+    return None
 
 
 def _point(cycle: Cycle) -> np.ndarray:
@@ -168,7 +187,7 @@ def _step(field, branch: Branch, u: np.ndarray, chord, tolerance: float):
     matrix = _newton_matrix(field, v, None, x_ref) if chord is None else chord.copy()
     matrix[n, :n] = f_ref
     matrix[n + 1] = branch.tangent * w
-    previous_norm = np.inf
+    previous_norm, last_residual, step = np.inf, None, None
     for iteration in range(1, _MAX_ITERATIONS + 1):
         try:
             end = flow(field, v[:n], v[n], v[-1])

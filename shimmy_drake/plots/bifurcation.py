@@ -13,6 +13,7 @@ from shimmy_drake.nonlinear.two_parameter import HopfCurve
 from shimmy_drake.parameters import axis_label
 from shimmy_drake.plots.maps import plot_max_real
 from shimmy_drake.plots.style import colours, plt
+from shimmy_drake.tyres import tyre_label
 
 
 def _runs(flags: Sequence[bool]) -> list[tuple[int, int, bool]]:
@@ -81,7 +82,8 @@ def plot_bifurcation(key: str, equilibria: tuple[np.ndarray, np.ndarray],
 
 def plot_hopf_curve(curve: HopfCurve, stability_map: StabilityMap, system):
     """The Hopf curve (supercritical solid, subcritical dashed) and its Bautin points over
-    the linear map of the largest real part."""
+    the linear map of the largest real part (at the system's speed unless speed is one of
+    the two parameters)."""
     figure = plot_max_real(stability_map, system)
     axis = figure.axes[0]
     points = curve.points
@@ -98,4 +100,7 @@ def plot_hopf_curve(curve: HopfCurve, stability_map: StabilityMap, system):
         axis.plot(bx, by, "*", color="magenta", markersize=16, markeredgecolor="black",
                   label=f"Bautin point ({b[0]:.4g}, {b[1]:.4g})")
     axis.legend(loc="upper left", fontsize="small")
+    law = getattr(system.tyre, "slip_law", "linear")
+    axis.set_title(f"{system.name}\n{tyre_label(stability_map.tyre)} tyre, {law} slip law: "
+                   "Hopf curve over the linear map (red: unstable, blue: stable)")
     return figure
