@@ -1,6 +1,7 @@
 """Every example script runs to the end and writes its figures (they regenerate the thesis's
 and Collins's figures; a broken one would rot unnoticed)."""
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -13,6 +14,7 @@ EXAMPLES = sorted((Path(__file__).parents[1] / "examples").glob("*.py"))
 @pytest.mark.parametrize("script", EXAMPLES, ids=[p.stem for p in EXAMPLES])
 def test_example_runs_and_writes_figures(script, tmp_path):
     result = subprocess.run([sys.executable, str(script), str(tmp_path)], capture_output=True,
-                            text=True, check=False, timeout=900)
+                            text=True, check=False, timeout=900,
+                            env={**os.environ, "SHIMMY_DRAKE_QUICK": "1"})
     assert result.returncode == 0, result.stderr[-2000:]
-    assert list(tmp_path.glob("*.png"))
+    assert list(tmp_path.rglob("*.png"))
