@@ -101,7 +101,7 @@ def continue_branch(field: VectorField, branch: Branch, *, steps: int, ds_max: f
         if not lo <= cycle.value <= hi:
             branch.status = "left the parameter range"
             break
-        previous = branch.cycles[-1] if branch.cycles else None
+        previous = branch.cycles[-1] if branch.cycles else _at_hopf(branch.hopf, cycle)
         _detect(branch, previous, cycle, u, u_new, tangent, w)
         branch.cycles.append(cycle)
         branch.tangent, u = tangent, u_new
@@ -112,7 +112,7 @@ def continue_branch(field: VectorField, branch: Branch, *, steps: int, ds_max: f
         if max_amplitude and any(cycle.amplitudes[k] > v for k, v in max_amplitude.items()):
             branch.status = "reached the amplitude limit"
             break
-        if previous is not None and _scaled_size(u_new, branch) < 0.05 * _scaled_size(
+        if len(branch.cycles) > 1 and _scaled_size(u_new, branch) < 0.05 * _scaled_size(
                 _point(previous), branch):
             branch.status = "returned to the equilibrium"
             break
@@ -136,7 +136,7 @@ def _next_cycle(field, branch: Branch, u, chord, tolerance, ds_max, fold_resolut
         new_chord = _newton_matrix(field, u_new, M, u_new[:n], end)
         tangent = _tangent(new_chord, branch.tangent, w)
         length = float(np.linalg.norm(w * (u_new - u)))
-        if branch.cycles and tangent[-1] * branch.tangent[-1] < 0 and \
+        if tangent[-1] * branch.tangent[-1] < 0 and \
                 length > fold_resolution:  # a fold inside a long step: step again, shorter
             branch.ds = 0.25 * length
             continue
@@ -243,10 +243,15 @@ def _tangent(matrix: np.ndarray, previous: np.ndarray, w: np.ndarray) -> np.ndar
     return tangent if tangent @ previous > 0 else -tangent
 
 
-def _detect(branch: Branch, previous: Cycle | None, cycle: Cycle, u, u_new, tangent, w):
+def _at_hopf(hopf: HopfPoint, cycle: Cycle) -> Cycle:
+    """The Hopf point as the cycle of zero amplitude before ``cycle`` (whose multipliers
+    it borrows: no period doubling is sought on the first step)."""
+    return Cycle(hopf.value, hopf.period, hopf.state, {k: 0.0 for k in cycle.amplitudes},
+                 cycle.multipliers)
+
+
+def _detect(branch: Branch, previous: Cycle, cycle: Cycle, u, u_new, tangent, w):
     """Append a fold of cycles or a period doubling between the last two cycles."""
-    if previous is None:
-        return
     ds = float(np.linalg.norm(w * (u_new - u)))
     if np.sign(branch.tangent[-1]) * np.sign(tangent[-1]) < 0:
         t, value = _hermite_extremum(ds, previous.value, cycle.value,
