@@ -14,7 +14,7 @@ In polar form dr/dt = r g(r), dtheta/dt = omega. Closed forms used by the tests:
 - for c = 0, a > 0 > b (subcritical with a quintic term) the fold of cycles where
   dmu/dr = 0 on mu = -a r^2 - b r^4: r^2 = -a / (2 b), mu = a^2 / (4 b).
 
-The parameter mu lives in the Context (numeric parameter 0).
+The parameters mu and (for :func:`two_parameter_field`) a live in the Context.
 """
 
 import numpy as np
@@ -31,16 +31,17 @@ def HopfNormalForm_(T):
             LeafSystem_[T].__init__(self, converter)
             self.constants = (omega, a, b, c)
             self.DeclareContinuousState(2)
-            self.DeclareNumericParameter(BasicVector_[T]([0.0]))
+            self.DeclareNumericParameter(BasicVector_[T]([0.0, a]))
 
         def _construct_copy(self, other, converter=None):
             Impl._construct(self, *other.constants, converter=converter)
 
         def DoCalcTimeDerivatives(self, context, derivatives):
-            omega, a, b, c = self.constants
+            omega, _, b, c = self.constants
             x, y = context.get_continuous_state_vector().CopyToVector()
+            mu, a = context.get_numeric_parameter(0).CopyToVector()
             r2 = x * x + y * y
-            g = context.get_numeric_parameter(0)[0] + a * r2 + b * r2 * r2
+            g = mu + a * r2 + b * r2 * r2
             if c != 0.0 and r2 != 0.0:
                 g = g + c * np.sqrt(r2)
             derivatives.SetFromVector([g * x - omega * y, omega * x + g * y])
@@ -54,3 +55,11 @@ def normal_form_field(omega=1.0, a=-1.0, b=0.0, c=0.0) -> VectorField:
         context.get_mutable_numeric_parameter(0)[0] = mu
 
     return VectorField(HopfNormalForm_[None](omega, a, b, c), set_mu, ("x", "y"))
+
+
+def two_parameter_field(omega=1.0, a=1.0, b=-1.0) -> VectorField:
+    """The field of the normal form in (mu, a)."""
+    def set_mu_a(context, values):
+        context.get_mutable_numeric_parameter(0).SetFromVector(list(values))
+
+    return VectorField(HopfNormalForm_[None](omega, a, b, 0.0), set_mu_a, ("x", "y"))

@@ -5,10 +5,11 @@ import math
 
 import numpy as np
 import pytest
-from normal_form import normal_form_field
+from normal_form import normal_form_field, two_parameter_field
 
 from shimmy_drake.nonlinear.continuation import continue_branch, start_branch
 from shimmy_drake.nonlinear.hopf import hopf_points
+from shimmy_drake.nonlinear.two_parameter import fold_curve, hopf_curve
 
 GRID = np.linspace(-0.7, 0.9, 5)  # mu; the Hopf point is at mu = 0
 
@@ -91,3 +92,29 @@ def test_resume_refuses_a_partial_file_of_other_options(capsys, tmp_path):
         json.dumps({"signature": {"system": "other"}, "branches": []}))
     code = main(["bifurcation", "--param", "speed=5:40:3", "--resume", "--out", str(tmp_path)])
     assert code == 2 and "made with other options" in capsys.readouterr().err
+
+
+def test_hopf_curve_and_bautin_point_in_mu_and_a():
+    """The Hopf curve of the normal form is mu = 0 for every a; l1 = 2 a / omega changes
+    sign at a = 0: the Bautin point (0, 0)."""
+    omega = 2.0
+    field = two_parameter_field(omega, a=-0.5, b=-1.0)
+    curve = hopf_curve(field, ("mu", "a"), (0.0, -0.5), [(-1.0, 1.0), (-0.6, 0.6)],
+                       steps=10, ds=0.12)
+    np.testing.assert_allclose(curve.points[:, 0], 0.0, atol=1e-10)
+    assert curve.points[0, 1] < -0.4 and curve.points[-1, 1] > 0.4
+    np.testing.assert_allclose([h.l1 for h in curve.hopf], 2 * curve.points[:, 1] / omega,
+                               rtol=1e-5, atol=1e-8)
+    ((mu, a),) = curve.bautin
+    assert mu == pytest.approx(0.0, abs=1e-10) and a == pytest.approx(0.0, abs=1e-6)
+
+
+def test_fold_curve_of_the_subcritical_normal_form():
+    """The fold mu = a^2 / (4 b) at each a."""
+    b = -1.3
+    field = two_parameter_field(3.0, a=0.8, b=b)
+    curve = fold_curve(field, ("mu", "a"), [0.6, 1.0], GRID, amplitude_scale=0.5,
+                       steps=14, ds_max=0.5)
+    np.testing.assert_allclose(curve.points[:, 1], [0.6, 1.0])
+    np.testing.assert_allclose(curve.points[:, 0], curve.points[:, 1] ** 2 / (4 * b),
+                               atol=1e-5)

@@ -83,12 +83,13 @@ def start_branch(field: VectorField, hopf: HopfPoint, bounds: tuple[float, float
 
 def continue_branch(field: VectorField, branch: Branch, *, steps: int, ds_max: float,
                     tolerance: float = 1e-8, max_amplitude: dict[str, float] | None = None,
-                    fold_resolution: float = 0.02,
+                    fold_resolution: float = 0.02, until_fold: bool = False,
                     on_step: Callable[[Branch], None] | None = None) -> Branch:
     """Add up to ``steps`` cycles to ``branch`` (new or resumed), stopping at the ends of
     its bounds, at ``max_amplitude`` (state name -> limit) or back at an equilibrium. A
     step across a fold longer than ``fold_resolution`` (scaled arclength) is redone with a
-    quarter of its length, so that the fold is interpolated over a short step."""
+    quarter of its length, so that the fold is interpolated over a short step. With
+    ``until_fold`` the branch stops at its first fold."""
     w = branch.weights
     u, chord = _last_point(field, branch)
     for _ in range(steps):
@@ -109,6 +110,9 @@ def continue_branch(field: VectorField, branch: Branch, *, steps: int, ds_max: f
             branch.ds = min(ds_max, 1.5 * branch.ds)
         if on_step is not None:
             on_step(branch)
+        if until_fold and branch.folds:
+            branch.status = "reached a fold"
+            break
         if max_amplitude and any(cycle.amplitudes[k] > v for k, v in max_amplitude.items()):
             branch.status = "reached the amplitude limit"
             break
