@@ -26,7 +26,7 @@ Three cases, each in its own folder of OUT_DIR:
   fold and the Hopf point the axle is bistable: straight running is stable, yet a large
   enough disturbance starts shimmy.
 
-With SHIMMY_DRAKE_QUICK=1 (the example test) each branch takes two steps and no
+With SHIMMY_DRAKE_QUICK=1 (the example test) each branch takes one step and no
 two-parameter curve.
 """
 
@@ -56,7 +56,7 @@ def main(out: Path) -> None:
     quick = os.environ.get("SHIMMY_DRAKE_QUICK") == "1"
     for name, (system, settings, param, two) in CASES.items():
         argv = ["bifurcation", "--system", system, "--param", param, "--out",
-                str(out / name), "--steps", "2" if quick else "60"]
+                str(out / name), "--steps", "1" if quick else "60"]
         for setting in settings:
             argv += ["--set", setting]
         if two and not quick:

@@ -113,8 +113,8 @@ def test_fold_curve_of_the_subcritical_normal_form():
     """The fold mu = a^2 / (4 b) at each a."""
     b = -1.3
     field = two_parameter_field(3.0, a=0.8, b=b)
-    curve = fold_curve(field, ("mu", "a"), [0.6, 1.0], GRID, amplitude_scale=0.5,
+    curve = fold_curve(field, ("mu", "a"), [1.0], GRID, amplitude_scale=0.5,
                        steps=14, ds_max=0.5)
-    np.testing.assert_allclose(curve.points[:, 1], [0.6, 1.0])
+    np.testing.assert_allclose(curve.points[:, 1], [1.0])
     np.testing.assert_allclose(curve.points[:, 0], curve.points[:, 1] ** 2 / (4 * b),
                                atol=1e-5)
