@@ -126,3 +126,18 @@ def test_json_document_follows_the_contract(truck_branch):
     assert doc["branches"][0]["amplitude"]["psi_a"] == [
         c.amplitudes["psi_a"] for c in truck_branch.cycles]
     assert doc["folds"] == []
+
+
+def test_grid_map_follows_kingpin_friction_like_the_vector_field():
+    """The map's state matrices along axle.kingpin_friction (linear damping M_f / w) give
+    the same largest real part as the diagram's own Jacobian."""
+    model = build_front_axle(load_system("passenger_car", CAR + [
+        "axle.kingpin_friction=2", "axle.kingpin_friction_width=0.5"]))
+    speeds, frictions = np.array([20.0, 40.0]), np.array([0.5, 2.0])
+    grid = stability_map(model, ("speed", speeds), ("axle.kingpin_friction", frictions))
+    field = axle_vector_field(model, ("speed", "axle.kingpin_friction"))
+    for j, friction in enumerate(frictions):
+        for i, speed in enumerate(speeds):
+            A = field.jacobian(np.zeros(field.size), (speed, friction))[1]
+            assert grid.max_real[0, j, i] == pytest.approx(
+                np.max(np.linalg.eigvals(A).real), rel=1e-9, abs=1e-9)

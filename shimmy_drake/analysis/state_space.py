@@ -33,7 +33,8 @@ from shimmy_drake.diagrams import FrontAxleModel
 from shimmy_drake.parameters import System, with_values
 
 SPRING_KEYS = ("axle.lateral_stiffness", "axle.yaw_stiffness",
-               "axle.lateral_damping", "axle.yaw_damping", "machine.pivot_damping")
+               "axle.lateral_damping", "axle.yaw_damping", "machine.pivot_damping",
+               "axle.kingpin_friction", "axle.kingpin_friction_width", "axle.free_play")
 _BELT_BODY = ("mass", "yaw_inertia", "camber_inertia", "spin_inertia")
 # Rows of Drake's spatial velocity Jacobian [w_x, w_y, w_z, v_x, v_y, v_z] in rim-motion
 # order [y_r, psi_r, gamma_r]: v_y, w_z, w_x.

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from shimmy_drake.errors import ShimmyError
 from shimmy_drake.nonlinear.continuation import continue_branch, start_branch
 from shimmy_drake.nonlinear.hopf import HopfPoint, growth, hopf_point, hopf_points
 from shimmy_drake.nonlinear.vector_field import Slice, VectorField
@@ -83,10 +84,14 @@ def hopf_curve(field: VectorField, keys: tuple[str, str], start: tuple[float, fl
 
 
 def _correct(g, gradient, v: np.ndarray, tangent: np.ndarray | None):
-    """Newton on g = 0 (and tangent . (v - v_predicted) = 0 when given)."""
+    """Newton on g = 0 (and tangent . (v - v_predicted) = 0 when given); None when it
+    fails or steps where a parameter breaks its rule (a negative friction, say)."""
     predicted = v.copy()
     for _ in range(20):
-        value, grad = g(v), gradient(v)
+        try:
+            value, grad = g(v), gradient(v)
+        except (ShimmyError, ArithmeticError):
+            return None
         if tangent is None:  # along the gradient only
             step = -value * grad / (grad @ grad)
         else:
