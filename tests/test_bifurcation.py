@@ -118,3 +118,22 @@ def test_fold_curve_of_the_subcritical_normal_form():
     np.testing.assert_allclose(curve.points[:, 1], [1.0])
     np.testing.assert_allclose(curve.points[:, 0], curve.points[:, 1] ** 2 / (4 * b),
                                atol=1e-5)
+
+
+def test_a_branch_saved_as_json_resumes_where_it_stopped():
+    import json
+
+    from shimmy_drake.nonlinear.branch_state import branch_data, branch_from
+
+    omega, a = 1.0, -1.0
+    field = normal_form_field(omega, a)
+    (hopf,) = hopf_points(field, GRID)
+    branch = continue_branch(field, start_branch(field, hopf, (-0.5, 1.0), 0.5, 0.3),
+                             steps=2, ds_max=0.6)
+    resumed = branch_from(json.loads(json.dumps(branch_data(branch))))
+    assert resumed.cycles[-1].amplitudes == branch.cycles[-1].amplitudes
+    continue_branch(field, resumed, steps=2, ds_max=0.6)
+    radii = [c.amplitudes["x"] for c in resumed.cycles]
+    assert len(radii) == 4 and radii == sorted(radii)
+    for cycle in resumed.cycles:
+        assert cycle.amplitudes["x"] == pytest.approx(math.sqrt(-cycle.value / a), rel=1e-6)
