@@ -57,7 +57,7 @@ class HopfPoint:
     quadratic: float
     crossing: float  # d Re(lambda) / dp at the point (positive: unstable beyond it)
     state: np.ndarray  # the equilibrium
-    eigenvector: np.ndarray  # q, <q, q> = 1, phase with q[0] real... see normalized_pair
+    eigenvector: np.ndarray  # q: A q = i omega q, <q, q> = 1 (normalized_pair)
 
     @property
     def frequency_hz(self) -> float:

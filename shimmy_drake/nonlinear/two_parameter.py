@@ -17,7 +17,13 @@ import numpy as np
 
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.nonlinear.continuation import continue_branch, start_branch
-from shimmy_drake.nonlinear.hopf import HopfPoint, growth, hopf_point, hopf_points
+from shimmy_drake.nonlinear.hopf import (
+    DEGENERATE,
+    HopfPoint,
+    growth,
+    hopf_point,
+    hopf_points,
+)
 from shimmy_drake.nonlinear.vector_field import Slice, VectorField
 
 _DIFFERENCE = 1e-6  # relative to each parameter's range
@@ -35,7 +41,8 @@ class HopfCurve:
 
 
 def _leading(h: HopfPoint) -> float:
-    return h.quadratic if h.criticality != "degenerate" and abs(h.quadratic) > 1e-9 else h.l1
+    """The coefficient that decides the criticality (as :attr:`HopfPoint.criticality`)."""
+    return h.quadratic if abs(h.quadratic) > DEGENERATE else h.l1
 
 
 def hopf_curve(field: VectorField, keys: tuple[str, str], start: tuple[float, float],
