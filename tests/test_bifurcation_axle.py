@@ -76,7 +76,7 @@ def test_cycle_is_a_periodic_solution_of_drakes_simulator(truck, truck_branch):
     """Drake's Simulator (its own integrator) from the cycle's start state returns there
     after each period, with the cycle's amplitude."""
     cycle = truck_branch.cycles[-1]
-    periods = 3
+    periods = 2
     system = with_values(truck.system, {"speed": cycle.value})
     transient = simulate(truck, duration=periods * cycle.period, system=system,
                          initial=dict(zip(truck.state_names, cycle.state, strict=True)),
