@@ -1,0 +1,139 @@
+"""Hopf points, l1, cycles, Floquet multipliers and folds on a system with a known normal
+form (tests/normal_form.py): every expected value is the closed form written there."""
+
+import math
+
+import numpy as np
+import pytest
+from normal_form import normal_form_field, two_parameter_field
+
+from shimmy_drake.nonlinear.continuation import continue_branch, start_branch
+from shimmy_drake.nonlinear.hopf import hopf_points
+from shimmy_drake.nonlinear.two_parameter import fold_curve, hopf_curve
+
+GRID = np.linspace(-0.7, 0.9, 5)  # mu; the Hopf point is at mu = 0
+
+
+@pytest.mark.parametrize(("omega", "a", "b", "c"), [
+    (1.0, -1.0, 0.0, 0.0), (3.0, 0.7, -1.0, 0.0), (2.0, -0.3, 0.4, 0.0), (2.0, 0.4, 0.0, -0.5)])
+def test_hopf_point_frequency_and_lyapunov_coefficients(omega, a, b, c):
+    (hopf,) = hopf_points(normal_form_field(omega, a, b, c), GRID)
+    assert hopf.value == pytest.approx(0.0, abs=1e-12)
+    assert hopf.omega == pytest.approx(omega, rel=1e-12)
+    assert hopf.crossing == pytest.approx(1.0, rel=1e-6)  # d Re(lambda) / d mu
+    assert hopf.quadratic == pytest.approx(math.sqrt(2.0) * c / omega, abs=1e-9)
+    assert hopf.l1 == pytest.approx(2.0 * a / omega, rel=1e-6, abs=1e-9)
+    leading = c if c != 0.0 else a
+    assert hopf.criticality == ("supercritical" if leading < 0 else "subcritical")
+
+
+def _branch(omega, a, b, bounds, steps, ds_max):
+    field = normal_form_field(omega, a, b)
+    (hopf,) = hopf_points(field, GRID)
+    branch = start_branch(field, hopf, bounds, 0.5, 0.15)
+    return continue_branch(field, branch, steps=steps, ds_max=ds_max,
+                           max_amplitude={"x": 1.2})
+
+
+def test_supercritical_branch_amplitude_period_and_multipliers():
+    omega, a = 2.0, -1.5
+    branch = _branch(omega, a, 0.0, (-0.5, 1.0), steps=7, ds_max=0.8)
+    assert len(branch.cycles) == 7
+    for cycle in branch.cycles:
+        r = cycle.amplitudes["x"]
+        assert r == pytest.approx(math.sqrt(-cycle.value / a), rel=1e-6)  # amplitude law
+        assert cycle.amplitudes["y"] == pytest.approx(r, rel=1e-6)
+        assert cycle.period == pytest.approx(2 * math.pi / omega, rel=1e-9)
+        assert abs(cycle.trivial_multiplier - 1.0) < 1e-6
+        (multiplier,) = cycle.nontrivial_multipliers
+        assert multiplier.real == pytest.approx(
+            math.exp(2 * math.pi / omega * 2 * a * r * r), rel=1e-6)
+        assert cycle.stable
+    assert branch.cycles[-1].amplitudes["x"] > 0.4
+    assert not branch.folds
+
+
+def test_subcritical_branch_with_quintic_term_folds_at_the_closed_form():
+    omega, a, b = 3.0, 0.8, -1.3
+    branch = _branch(omega, a, b, (-0.5, 0.5), steps=14, ds_max=0.5)
+    (fold,) = branch.folds
+    assert fold.value == pytest.approx(a * a / (4 * b), abs=1e-5)
+    assert fold.amplitudes["x"] == pytest.approx(math.sqrt(-a / (2 * b)), rel=2e-3)
+    r_fold = math.sqrt(-a / (2 * b))
+    for cycle in branch.cycles:  # unstable below the fold's amplitude, stable above
+        r = cycle.amplitudes["x"]
+        assert cycle.value + a * r * r + b * r**4 == pytest.approx(0.0, abs=1e-7)
+        if abs(r - r_fold) > 0.02:
+            assert cycle.stable == (r > r_fold)
+
+
+@pytest.mark.parametrize(("argv", "words"), [
+    (["--param", "axle.caster=1:5"], "unknown key 'axle.caster'"),
+    (["--param", "speed=-1:5"], "'speed' = -1.0"),
+    (["--param", "speed"], "KEY=START:STOP"),
+    (["--param", "speed=5:40", "--steps", "0"], "--steps 0: must be positive"),
+    (["--param", "speed=5:40", "--tyre", "tube"], "--tyre tube: not a tyre model"),
+])
+def test_bifurcation_errors_exit_with_one_line(capsys, argv, words):
+    from shimmy_drake.cli import main
+
+    code = main(["bifurcation", *argv])
+    captured = capsys.readouterr()
+    assert code == 2 and captured.out == ""
+    assert captured.err.startswith("shimmy-drake: error:") and words in captured.err
+
+
+def test_resume_refuses_a_partial_file_of_other_options(capsys, tmp_path):
+    import json
+
+    from shimmy_drake.cli import main
+
+    (tmp_path / "bifurcation_straight_tangent.partial.json").write_text(
+        json.dumps({"signature": {"system": "other"}, "branches": []}))
+    code = main(["bifurcation", "--param", "speed=5:40:3", "--resume", "--out", str(tmp_path)])
+    assert code == 2 and "made with other options" in capsys.readouterr().err
+
+
+def test_hopf_curve_and_bautin_point_in_mu_and_a():
+    """The Hopf curve of the normal form is mu = 0 for every a; l1 = 2 a / omega changes
+    sign at a = 0: the Bautin point (0, 0)."""
+    omega = 2.0
+    field = two_parameter_field(omega, a=-0.5, b=-1.0)
+    curve = hopf_curve(field, ("mu", "a"), (0.0, -0.5), [(-1.0, 1.0), (-0.6, 0.6)],
+                       steps=10, ds=0.12)
+    np.testing.assert_allclose(curve.points[:, 0], 0.0, atol=1e-10)
+    assert curve.points[0, 1] < -0.4 and curve.points[-1, 1] > 0.4
+    np.testing.assert_allclose([h.l1 for h in curve.hopf], 2 * curve.points[:, 1] / omega,
+                               rtol=1e-5, atol=1e-8)
+    ((mu, a),) = curve.bautin
+    assert mu == pytest.approx(0.0, abs=1e-10) and a == pytest.approx(0.0, abs=1e-6)
+
+
+def test_fold_curve_of_the_subcritical_normal_form():
+    """The fold mu = a^2 / (4 b) at each a."""
+    b = -1.3
+    field = two_parameter_field(3.0, a=0.8, b=b)
+    curve = fold_curve(field, ("mu", "a"), [1.0], GRID, amplitude_scale=0.5,
+                       steps=14, ds_max=0.5)
+    np.testing.assert_allclose(curve.points[:, 1], [1.0])
+    np.testing.assert_allclose(curve.points[:, 0], curve.points[:, 1] ** 2 / (4 * b),
+                               atol=1e-5)
+
+
+def test_a_branch_saved_as_json_resumes_where_it_stopped():
+    import json
+
+    from shimmy_drake.nonlinear.branch_state import branch_data, branch_from
+
+    omega, a = 1.0, -1.0
+    field = normal_form_field(omega, a)
+    (hopf,) = hopf_points(field, GRID)
+    branch = continue_branch(field, start_branch(field, hopf, (-0.5, 1.0), 0.5, 0.3),
+                             steps=2, ds_max=0.6)
+    resumed = branch_from(json.loads(json.dumps(branch_data(branch))))
+    assert resumed.cycles[-1].amplitudes == branch.cycles[-1].amplitudes
+    continue_branch(field, resumed, steps=2, ds_max=0.6)
+    radii = [c.amplitudes["x"] for c in resumed.cycles]
+    assert len(radii) == 4 and radii == sorted(radii)
+    for cycle in resumed.cycles:
+        assert cycle.amplitudes["x"] == pytest.approx(math.sqrt(-cycle.value / a), rel=1e-6)
