@@ -7,12 +7,14 @@ naming the file or option, the key, the value and the rule; never a traceback.
 
 import argparse
 import importlib
+import re
 import sys
 from collections.abc import Sequence
 
 from shimmy_drake.commands import COMMANDS
-from shimmy_drake.commands.common import Command
+from shimmy_drake.commands.common import Command, check_outputs, interrupted
 from shimmy_drake.errors import ShimmyError
+from shimmy_drake.io.progress import end_lines
 
 
 def _command(name: str) -> Command:
@@ -25,9 +27,19 @@ def _chosen(argv: Sequence[str]) -> str | None:
     return next((a for a in argv if not a.startswith("-")), None)
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with its usage errors as the one line of every other error (exit code 2)."""
+
+    def error(self, message: str) -> None:
+        message = re.sub(r"^argument ([^:]+): ", r"\1 ", message)
+        print(f"shimmy-drake: error: {' '.join(message.split())} (see {self.prog} --help)",
+              file=sys.stderr)
+        raise SystemExit(2)
+
+
 def build_parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
     """The parser; only the command named in ``argv`` gets its options (and its imports)."""
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="shimmy-drake",
         description="Shimmy stability of steered wheels with dynamic tyre models, on Drake.",
     )
@@ -53,18 +65,38 @@ def _check_ring_only_in_ring(args: argparse.Namespace) -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``shimmy-drake`` console script."""
+    """Entry point of the ``shimmy-drake`` console script.
+
+    Exit codes: 0 done; 2 bad input (one line ``shimmy-drake: error: ...``, or argparse's
+    usage error); 130 interrupted by Ctrl-C (one line naming what was kept).
+    """
     argv = sys.argv[1:] if argv is None else list(argv)
-    args = build_parser(argv).parse_args(argv)
     try:
+        try:
+            args = build_parser(argv).parse_args(argv)
+        except SystemExit as done:  # --help (0) or a usage error, already printed (2)
+            return done.code if isinstance(done.code, int) else 2
         _check_ring_only_in_ring(args)
+        check_outputs(args)
         return _command(args.command).run(args)
     except ShimmyError as error:
-        print(f"shimmy-drake: error: {error}", file=sys.stderr)
-        return 2
+        return _fail(error.cli_message())
+    except MemoryError:
+        return _fail("out of memory: the job is too large for this machine; use a coarser "
+                     "grid, fewer points or fewer speeds")
+    except KeyboardInterrupt:
+        end_lines()
+        print(f"shimmy-drake: {interrupted()}", file=sys.stderr)
+        return 130
     except BrokenPipeError:  # the reader of stdout went away (e.g. | head)
         sys.stderr.close()
         return 0
+
+
+def _fail(message: str) -> int:
+    end_lines()
+    print(f"shimmy-drake: error: {' '.join(message.split())}", file=sys.stderr)
+    return 2
 
 
 if __name__ == "__main__":

@@ -113,7 +113,7 @@ def test_resume_refuses_a_partial_file_of_another_grid(tmp_path):
                                                           np.linspace(1e4, 1e5, 5))
     with pytest.raises(KeyboardInterrupt):
         stability_map(model, x, y, partial=partial,
-                      on_row=lambda: (_ for _ in ()).throw(KeyboardInterrupt))
+                      on_row=lambda _: (_ for _ in ()).throw(KeyboardInterrupt))
     with pytest.raises(ShimmyError, match="another system, tyre or grid"):
         stability_map(model, x, ("axle.yaw_stiffness", np.linspace(1e4, 2e5, 5)),
                       partial=partial, resume=True)

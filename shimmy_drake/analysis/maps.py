@@ -10,6 +10,7 @@ result (each matrix's eigenvalues do not depend on the block it is computed in).
 import dataclasses
 import functools
 import time
+import zipfile
 from collections.abc import Callable
 from pathlib import Path
 
@@ -98,14 +99,15 @@ def map_axes(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str, np.
 
 def stability_map(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str, np.ndarray],
                   speeds: np.ndarray | None = None, *, partial: Path | None = None,
-                  resume: bool = False, on_row: Callable[[], None] | None = None,
+                  resume: bool = False, on_row: Callable[[int], None] | None = None,
                   threads: int | None = None) -> StabilityMap:
     """The map of ``model`` over ``x`` and ``y`` = (key, values), at each of ``speeds``.
 
     ``partial``: a file in which the rows done so far are saved (every few seconds and on
-    any interruption); with ``resume`` the map continues from it. ``on_row`` is called once
-    for each row done (progress). ``threads``: each block of rows is split over this many
-    threads (default: every available core).
+    any interruption); with ``resume`` the map continues from it. ``on_row(count)`` is
+    called for the rows done (progress): once with the rows resumed, then once per row.
+    ``threads``: each block of rows is split over this many threads (default: every
+    available core).
     """
     axes = map_axes(model, x, y, speeds)
     speeds = axes[0][1]
@@ -113,6 +115,8 @@ def stability_map(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str
     pieces = grid.pieces(axes)
     shape = tuple(len(values) for _, values in axes)
     state = _State.start(shape, partial, resume, _signature(model, axes))
+    if on_row is not None and state.done.any():
+        on_row(int(state.done.sum()))  # the rows resumed from the partial file
     last_save = time.perf_counter()
     workers = Workers(threads)
     rows_per_block = workers.count * max(1, _BLOCK // shape[2])
@@ -134,7 +138,7 @@ def stability_map(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str
                 for j in todo:
                     state.done[s, j] = True
                     if on_row is not None:
-                        on_row()
+                        on_row(1)
                 if partial is not None and time.perf_counter() - last_save > _SAVE_INTERVAL:
                     state.save(partial)
                     last_save = time.perf_counter()
@@ -178,12 +182,17 @@ class _State:
     def start(cls, shape: tuple, partial: Path | None, resume: bool,
               signature: np.ndarray) -> "_State":
         if resume and partial is not None and partial.exists():
-            with np.load(partial) as saved:
-                if not np.array_equal(saved["signature"], signature):
-                    raise ShimmyError(f"{partial}: partial map of another system, tyre or "
-                                      "grid; delete it or run without --resume")
-                return cls(saved["max_real"], saved["monotonic"], saved["amplitude_ratio"],
-                           saved["frequency_hz"], saved["done"], signature)
+            try:
+                with np.load(partial) as saved:
+                    arrays = {name: saved[name] for name in saved.files}
+                state = cls(**arrays)
+            except (OSError, ValueError, KeyError, TypeError, zipfile.BadZipFile) as error:
+                raise ShimmyError(f"{partial}: not a partial map file ({error}); delete it or "
+                                  "run without --resume") from error
+            if not np.array_equal(state.signature, signature):
+                raise ShimmyError(f"{partial}: partial map of another system, tyre or "
+                                  "grid; delete it or run without --resume")
+            return state
         return cls(np.full(shape, np.nan), np.zeros(shape, bool), np.full(shape, np.nan),
                    np.full(shape, np.nan), np.zeros(shape[:2], bool), signature)
 

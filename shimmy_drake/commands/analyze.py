@@ -16,7 +16,10 @@ from shimmy_drake.analysis.sweep import CriticalSpeed, critical_speeds, modes_at
 from shimmy_drake.analysis.tracking import ModeTracks
 from shimmy_drake.commands.common import (
     Command,
+    check_grid,
+    grid_limit_option,
     load,
+    out_option,
     parse_range,
     system_options,
     tyre_option,
@@ -34,6 +37,8 @@ DEFAULT_SPEEDS = np.linspace(1.0, 40.0, 79)
 # The map of the report: caster -20..20 deg (figs 4.7, 5.5) and yaw stiffness from 0 to twice
 # the nominal value, on a 101 x 101 grid.
 MAP_POINTS = 101
+# Default --max-points: speeds x tyre models of the sweep (each also a 101 x 101 map).
+ANALYZE_POINTS = 2_000
 
 
 @dataclasses.dataclass
@@ -154,8 +159,8 @@ def arguments(parser: argparse.ArgumentParser) -> None:
     tyre_option(parser, many=True)
     parser.add_argument("--speeds", default="1:40:79", metavar="START:STOP:N",
                         help="speed range of the sweep [m/s] (default: 1:40:79)")
-    parser.add_argument("--out", default="shimmy-out", type=Path,
-                        help="output folder (default: ./shimmy-out)")
+    out_option(parser)
+    grid_limit_option(parser, ANALYZE_POINTS)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -166,7 +171,11 @@ def run(args: argparse.Namespace) -> int:
     if isinstance(system, CasteredWheelSystem):
         raise ShimmyError(f"{args.system}: analyze is the front axle's job; for a castered "
                           "wheel use modes, map or sweep")
-    for path in analyze(system, args.out, args.tyre or tyre_names(system), speeds):
+    tyres = args.tyre or tyre_names(system)
+    # Per speed and tyre: a modal analysis (eigenvectors, ~ n^2 complex numbers, n <= 30).
+    check_grid("--speeds/--tyre", (len(tyres), len(speeds)), args.max_points,
+               len(tyres) * len(speeds) * 30 * 30 * 16, "modal analyses")
+    for path in analyze(system, args.out, tyres, speeds):
         print(path)
     return 0
 

@@ -1,13 +1,145 @@
 """What the commands share: the system options, loading, ranges, checks, and the JSON/file
-switch. Light to import: the parser of every command uses it."""
+switch. Light to import: the parser of every command uses it.
+
+The checks that every command gets by using these options, all made before it computes or
+writes anything (so that a refused command leaves no file behind):
+
+- option values: the argparse types :func:`number` and :func:`whole_number` refuse a bad
+  value while the command line is parsed;
+- output paths: an option of type :class:`OutputFolder` (``--out``) or :class:`OutputFile`
+  (e.g. ``--html``) is checked by :func:`check_outputs`, which :mod:`shimmy_drake.cli` calls
+  before ``run``;
+- grid sizes: :func:`grid_limit_option` and :func:`check_grid`;
+- Ctrl-C: :func:`interrupted` is the one line the CLI prints, naming the files kept and what
+  a command registered with :func:`on_interrupt` (e.g. the ``--resume`` command of ``map``).
+"""
 
 import argparse
 import dataclasses
+import math
+import os
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from shimmy_drake.errors import ShimmyError
+from shimmy_drake.errors import OptionError, ShimmyError
+
+
+class OutputFolder(type(Path())):
+    """The path of an output folder option (``--out``): checked by :func:`check_outputs`
+    unless the command prints ``--json`` instead of writing files."""
+
+
+class OutputFile(type(Path())):
+    """The path of an output file option (e.g. ``--html``): checked by
+    :func:`check_outputs`."""
+
+
+def check_outputs(args: argparse.Namespace) -> None:
+    """Refuse an unusable output folder or file among the parsed options, before any work."""
+    from shimmy_drake.io.output import check_file, check_folder
+
+    for name, value in vars(args).items():
+        option = "--" + name.replace("_", "-")
+        for item in value if isinstance(value, list) else [value]:
+            if isinstance(item, OutputFolder) and not getattr(args, "json", False):
+                check_folder(item, option)
+            elif isinstance(item, OutputFile):
+                check_file(item, option)
+
+
+def number(rule: str = "finite", unit: str = "") -> Callable[[str], float]:
+    """An argparse type: a finite float, with ``rule`` "positive" or "non-negative" also
+    checked; the error names the value and the rule (the parser adds the option)."""
+    test = {"finite": lambda v: True, "positive": lambda v: v > 0.0,
+            "non-negative": lambda v: v >= 0.0}[rule]
+    words = {"finite": "must be a finite number", "positive": "must be positive",
+             "non-negative": "must be zero or positive"}[rule]
+    suffix = f" ({unit})" if unit else ""
+
+    def convert(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not (math.isfinite(value) and test(value)):
+            raise argparse.ArgumentTypeError(f"{text}: {words}{suffix}")
+        return value
+
+    convert.__name__ = f"{rule} number"
+    return convert
+
+
+def whole_number(minimum: int, maximum: int | None = None) -> Callable[[str], int]:
+    """An argparse type: an int from ``minimum`` to ``maximum`` (no upper bound if None)."""
+    def convert(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            value = minimum - 1
+        if value < minimum or (maximum is not None and value > maximum):
+            bound = f"at least {minimum}" if maximum is None else f"from {minimum} to {maximum}"
+            raise argparse.ArgumentTypeError(f"{text}: must be a whole number {bound}")
+        return value
+
+    convert.__name__ = "whole number"
+    return convert
+
+
+def grid_limit_option(parser: argparse.ArgumentParser, default: int) -> None:
+    """``--max-points``: the largest grid the command accepts (:func:`check_grid`)."""
+    parser.add_argument("--max-points", type=whole_number(1), default=default, metavar="N",
+                        help=f"refuse a grid of more points (default: {default}); raise it "
+                             "for a larger job you mean to run")
+
+
+def _memory_bytes() -> int:
+    """The machine's physical memory [bytes] (a large number where it cannot be read)."""
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    except (ValueError, OSError, AttributeError):
+        return 1 << 62
+
+
+def check_grid(what: str, shape: Sequence[int], limit: int, memory: float,
+               work: str) -> None:
+    """Refuse, before any work, a grid of more than ``limit`` points, or one whose estimated
+    ``memory`` [bytes] exceeds half the machine's; ``what`` names the options that set it,
+    ``work`` what is computed per point."""
+    points = math.prod(shape)
+    size = " x ".join(str(n) for n in shape)
+    estimate = f"{points} points ({size}), {work}, about {_gib(memory)} of memory"
+    if points > limit:
+        raise OptionError(what, None, f"{estimate}: more than the limit of {limit} points; "
+                                      "use a coarser grid, or raise the limit with "
+                                      "--max-points")
+    available = _memory_bytes() / 2
+    if memory > available:
+        raise OptionError(what, None, f"{estimate}: more than half the machine's memory "
+                                      f"({_gib(available)}); use a coarser grid")
+
+
+def _gib(size: float) -> str:
+    return f"{size / 2**30:.3g} GiB"
+
+
+# Callbacks naming what an interrupted command kept beyond its written files.
+_INTERRUPT_NOTES: list[Callable[[], str | None]] = []
+
+
+def on_interrupt(note: Callable[[], str | None]) -> None:
+    """Register ``note()``: a sentence for the Ctrl-C message (None: nothing to add)."""
+    _INTERRUPT_NOTES.append(note)
+
+
+def interrupted() -> str:
+    """The Ctrl-C line: the files written so far (all complete) and the registered notes."""
+    from shimmy_drake.io.output import WRITTEN
+
+    kept = list(dict.fromkeys(str(p) for p in WRITTEN if Path(p).exists()))
+    parts = [f"kept {', '.join(kept)}" if kept else "no file written"]
+    parts += [text for text in (note() for note in _INTERRUPT_NOTES) if text]
+    return "interrupted (Ctrl-C); " + "; ".join(parts)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -40,7 +172,12 @@ def output_options(parser: argparse.ArgumentParser, json_help: str = "print one 
                    ) -> None:
     """``--json`` and ``--out DIR``."""
     parser.add_argument("--json", action="store_true", help=json_help)
-    parser.add_argument("--out", default="shimmy-out", type=Path,
+    out_option(parser)
+
+
+def out_option(parser: argparse.ArgumentParser) -> None:
+    """``--out DIR``, checked before the command runs (:func:`check_outputs`)."""
+    parser.add_argument("--out", default="shimmy-out", type=OutputFolder,
                         help="output folder (default: ./shimmy-out)")
 
 
@@ -67,26 +204,39 @@ def load(args: argparse.Namespace) -> Any:
     return system
 
 
+# Most values along one axis of a range or grid option: beyond it even the axis itself is a
+# large allocation (grids are limited as a whole by check_grid).
+MAX_AXIS = 10_000_000
+
+
+def range_parts(text: str) -> tuple[float, float, int] | None:
+    """(START, STOP, N) of ``START:STOP:N``, both ends finite and 2 <= N <= MAX_AXIS; None
+    when ``text`` is not that."""
+    parts = text.split(":")
+    try:
+        start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
+    except (ValueError, IndexError):
+        return None
+    if len(parts) != 3 or not (math.isfinite(start) and math.isfinite(stop)):
+        return None
+    return (start, stop, count) if 2 <= count <= MAX_AXIS else None
+
+
 def parse_range(text: str, option: str):
     """``START:STOP:N`` as N evenly spaced values."""
     import numpy as np
 
-    parts = text.split(":")
-    try:
-        start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
-        if len(parts) != 3 or count < 2:
-            raise ValueError
-    except (ValueError, IndexError) as error:
-        raise ShimmyError(
-            f"{option} '{text}': expected START:STOP:N with N >= 2, e.g. 1:40:79"
-        ) from error
-    return np.linspace(start, stop, count)
+    parts = range_parts(text)
+    if parts is None:
+        raise OptionError(option, f"'{text}'", f"expected START:STOP:N, finite ends, "
+                                               f"2 <= N <= {MAX_AXIS}, e.g. 1:40:79")
+    return np.linspace(*parts)
 
 
 def positive(value: float, option: str, unit: str) -> float:
-    """``value``, or an error naming the option when it is not positive."""
-    if not value > 0.0:
-        raise ShimmyError(f"{option} {value:g}: must be positive ({unit})")
+    """``value``, or an error naming the option when it is not a positive finite number."""
+    if not (value > 0.0 and math.isfinite(value)):
+        raise OptionError(option, f"{value:g}", f"must be positive ({unit})")
     return value
 
 
@@ -95,7 +245,7 @@ def speeds(text: str) -> list[float]:
     try:
         values = [float(v) for v in text.split(",")]
     except ValueError as error:
-        raise ShimmyError(f"--speed '{text}': expected V[,V...] in m/s") from error
+        raise OptionError("--speed", f"'{text}'", "expected V[,V...] in m/s") from error
     return [positive(v, "--speed", "m/s") for v in values]
 
 
@@ -107,6 +257,15 @@ def one_tyre_for_json(args: argparse.Namespace, system=None) -> list[str]:
     if args.json and len(tyres) != 1:
         raise ShimmyError("--json prints one tyre model's response: give exactly one --tyre")
     return tyres
+
+
+def require_kind(args: argparse.Namespace, system: Any, kind: type, needed: str) -> Any:
+    """``system`` when it is a ``kind``; else an error naming ``--system`` and what the
+    command needs (``needed``)."""
+    if not isinstance(system, kind):
+        raise OptionError("--system", args.system, f"{system.name} is not the kind of system "
+                                                   f"{args.command} takes: it needs {needed}")
+    return system
 
 
 def check_smiley(args: argparse.Namespace, system) -> None:

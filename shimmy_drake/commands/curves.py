@@ -6,7 +6,9 @@ from pathlib import Path
 
 from shimmy_drake.commands.common import (
     Command,
+    check_grid,
     emit,
+    grid_limit_option,
     output_options,
     parse_range,
     positive,
@@ -24,6 +26,7 @@ def arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--slip", default="-10:10:81", metavar="START:STOP:N",
                         help="slip angles [deg], e.g. --slip=-10:10:81 (the default)")
     output_options(parser)
+    grid_limit_option(parser, 1_000_000)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -40,7 +43,11 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as error:
         raise ShimmyError(f"--loads '{args.loads}': expected KG[,KG...]") from error
     loads = [positive(v, "--loads", "kg") for v in loads]
-    curves = steady_curves(system, args.law, loads, parse_range(args.slip, "--slip"))
+    slip = parse_range(args.slip, "--slip")
+    # Per point: F_y and M_z, in the arrays, the table and the JSON document.
+    check_grid("--loads/--slip", (len(loads), len(slip)), args.max_points,
+               len(loads) * len(slip) * 300, "slip law evaluations")
+    curves = steady_curves(system, args.law, loads, slip)
 
     def write() -> list[Path]:
         rows = [[load, slip, curves.lateral_force[i, k], curves.aligning_moment[i, k]]

@@ -2,22 +2,28 @@
 mode tracking over parameter keys, as JSON, or as NPZ, CSV and PNG files."""
 
 import argparse
+import math
 import sys
 from pathlib import Path
 from typing import Any
 
 from shimmy_drake.commands.common import (
+    MAX_AXIS,
     Command,
+    check_grid,
     check_smiley,
     emit,
+    grid_limit_option,
     load,
+    on_interrupt,
     one_tyre_for_json,
     output_options,
+    range_parts,
     speeds,
     system_options,
     tyre_option,
 )
-from shimmy_drake.errors import ShimmyError
+from shimmy_drake.errors import OptionError, ShimmyError
 
 
 def parse_axis(text: str, option: str, system: Any) -> tuple[str, Any]:
@@ -28,32 +34,55 @@ def parse_axis(text: str, option: str, system: Any) -> tuple[str, Any]:
     from shimmy_drake.parameters import field_of, with_values
 
     key, sep, grid = text.partition("=")
-    parts = grid.split(":")
-    try:
-        if not sep or len(parts) != 3:
-            raise ValueError
-        start, stop, count = float(parts[0]), float(parts[1]), int(parts[2])
-        if count < 2:
-            raise ValueError
-    except ValueError as error:
-        raise ShimmyError(f"{option} '{text}': expected KEY=START:STOP:N with N >= 2, "
-                          "e.g. axle.caster_deg=-20:20:201") from error
+    parts = range_parts(grid) if sep else None
+    if parts is None:
+        raise OptionError(option, f"'{text}'", f"expected KEY=START:STOP:N with finite ends "
+                                               f"and 2 <= N <= {MAX_AXIS}, e.g. "
+                                               "axle.caster_deg=-20:20:201")
     key = key.strip()
     field_of(key, option, type(system))
-    for value in (start, stop):  # the rule holds at both ends, so everywhere between
+    for value in parts[:2]:  # the rule holds at both ends, so everywhere between
         with_values(system, {key: value}, source=f"{option} {text}")
-    return key, np.linspace(start, stop, count)
+    return key, np.linspace(*parts)
+
+
+# Default --max-points of map: a million eigenvalue problems, minutes on one core.
+MAP_POINTS = 1_000_000
+# Default --max-points of sweep: each point is a full modal analysis (participation factors).
+SWEEP_POINTS = 20_000
+# Estimated memory per map point [bytes]: three float64 results and two flags (26), and with
+# --json the document's numbers as Python floats in lists and as text (about 4 x 60).
+_MAP_BYTES, _JSON_BYTES = 26, 240
+
+
+def check_map_grid(model, x, y, speeds, limit: int, json: bool) -> None:
+    """Refuse a map beyond ``limit`` points or the machine's memory, before any work."""
+    from shimmy_drake.analysis.maps import _BLOCK
+    from shimmy_drake.analysis.state_space import pieces_of
+
+    n = len(model.state_names)
+    count = 1 if speeds is None or "speed" in (x[0], y[0]) else len(speeds)
+    shape = (count, len(y[1]), len(x[1]))
+    rigid = model.tyre.rigid_wheel
+    shared = pieces_of(x[0], rigid) & pieces_of(y[0], rigid)  # pieces stored per point
+    per_point = _MAP_BYTES + (_JSON_BYTES if json else 0) + 3 * n * n * 8 * len(shared)
+    working = max(_BLOCK, shape[2]) * n * n * 16 * 4  # a block of complex eigenproblems
+    check_grid("--x/--y/--speed", shape, limit, per_point * math.prod(shape) + working,
+               f"{n}x{n} eigenvalue problems")
 
 
 def run_map(system: Any, tyre: str, x, y, speeds, *, out: Path | None,
-            resume: bool = False, quiet: bool = False, threads: int | None = None) -> Any:
+            resume: bool = False, quiet: bool = False, threads: int | None = None,
+            limit: int = MAP_POINTS, json: bool = False) -> Any:
     """The map, with a progress line on stderr and, with ``out``, a resumable partial file;
-    ``threads``: default every available core."""
+    ``threads``: default every available core; refused beyond ``limit`` points
+    (:func:`check_map_grid`)."""
     from shimmy_drake.analysis.maps import stability_map
     from shimmy_drake.diagrams import build_front_axle
     from shimmy_drake.io.progress import Progress
 
     model = build_front_axle(system, tyre)
+    check_map_grid(model, x, y, speeds, limit, json)
     rows = len(y[1]) * (1 if speeds is None or "speed" in (x[0], y[0]) else len(speeds))
     progress = None if quiet else Progress(f"map {tyre}", rows)
     partial = None if out is None else Path(out) / f"map_{tyre}.partial.npz"
@@ -211,6 +240,21 @@ def map_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--refine", type=float, metavar="FRACTION",
                         help="with --stable-only: bisect the boundary to this fraction of a "
                              "grid step, e.g. 0.001")
+    grid_limit_option(parser, MAP_POINTS)
+
+
+def _resume_note(args: argparse.Namespace, argv: list[str]) -> str | None:
+    """The Ctrl-C note of map: the partial file and the command that continues it."""
+    import shlex
+
+    from shimmy_drake.io.output import WRITTEN
+
+    partial = Path(args.out) / f"map_{args.tyre}.partial.npz"
+    if not partial.exists():
+        return None
+    command = shlex.join(["shimmy-drake", *argv, *([] if args.resume else ["--resume"])])
+    kept = "" if partial in WRITTEN else f"the partial map {partial} is kept; "
+    return f"{kept}continue the map with: {command}"
 
 
 def map_run(args: argparse.Namespace) -> int:
@@ -218,7 +262,13 @@ def map_run(args: argparse.Namespace) -> int:
 
     system = load_system(args.system, args.overrides)
     x, y = parse_axis(args.x, "--x", system), parse_axis(args.y, "--y", system)
+    if x[0] == y[0]:
+        raise OptionError("--y", f"'{args.y}'", f"the same key as --x ({x[0]}); a map needs "
+                                                "two different keys")
     chosen = None if args.speed is None else speeds(args.speed)
+    if args.resume and args.json:
+        raise OptionError("--resume", None, "continues a partial file in --out; --json "
+                                            "writes none: drop one of them")
     threads = threads_of(args)
     if args.refine is not None and not (args.stable_only and 0.0 < args.refine < 1.0):
         raise ShimmyError(f"--refine {args.refine:g}: needs --stable-only and "
@@ -239,13 +289,18 @@ def map_run(args: argparse.Namespace) -> int:
         check_smiley(args, system)
         if chosen is not None:
             raise ShimmyError("--delay smiley maps at one speed: make speed an axis, or --set")
+        check_grid("--x/--y", (len(y[1]), len(x[1])), args.max_points,
+                   (_MAP_BYTES + (_JSON_BYTES if args.json else 0)) * len(x[1]) * len(y[1]),
+                   "roots of Smiley's quartic")
         result, discarded = smiley_map(system, x, y)
         print(f"Smiley: discarded the truncated series' false positive root (B4 < 0) at "
               f"{discarded} of {result.max_real.size} grid points", file=sys.stderr)
     else:
-        result = run_map(system, args.tyre, x, y, chosen,
-                         out=None if args.json else args.out, resume=args.resume,
-                         threads=threads)
+        if not args.json:
+            on_interrupt(lambda: _resume_note(args, sys.argv[1:]))
+        result = run_map(system, args.tyre, x, y, chosen, out=None if args.json else args.out,
+                         resume=args.resume, threads=threads, limit=args.max_points,
+                         json=args.json)
     return emit(args, result.document, lambda: write_map(result, system, args.out))
 
 
@@ -257,12 +312,16 @@ def sweep_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--speed", type=float, help="forward speed V [m/s] (default: system's)")
     output_options(parser)
     threads_option(parser)
+    grid_limit_option(parser, SWEEP_POINTS)
 
 
 def sweep_run(args: argparse.Namespace) -> int:
     system = load(args)
     axis = parse_axis(args.param, "--param", system)
     tyres = one_tyre_for_json(args, system)
+    # Per point and tyre: the eigenvectors and tracks (~ n^2 complex numbers, n <= 30).
+    check_grid("--param/--tyre", (len(tyres), len(axis[1])), args.max_points,
+               len(tyres) * len(axis[1]) * 30 * 30 * 16, "modal analyses")
     tracks = run_sweep(system, tyres, axis, system.speed, threads_of(args))
     return emit(args, lambda: sweep_document(system, tyres[0], axis[0], tracks[tyres[0]],
                                              system.speed),

@@ -12,14 +12,18 @@ import numpy as np
 
 from shimmy_drake.commands.common import (
     Command,
+    check_grid,
     emit,
+    grid_limit_option,
+    number,
     one_tyre_for_json,
     output_options,
     parse_range,
-    positive,
+    require_kind,
     speeds,
     system_options,
     tyre_option,
+    whole_number,
 )
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.io.output import save_figure, write_csv
@@ -32,6 +36,8 @@ if TYPE_CHECKING:  # imported where used: the parser needs neither Drake nor mat
 THESIS_BODE_SPEEDS = (25 / 3.6, 59 / 3.6, 92 / 3.6)
 # Speed of the step responses, 5 cm/s as in the measurements (sec. 3.2) [m/s].
 THESIS_STEP_SPEED = 0.05
+# Most output points of a step response (its table stays below a few hundred MB).
+MAX_SAMPLES = 1_000_000
 
 
 def step_document(response: StepResponse) -> dict:
@@ -132,29 +138,26 @@ def _rig_arguments(parser: argparse.ArgumentParser) -> None:
 
 def step_arguments(parser: argparse.ArgumentParser) -> None:
     _rig_arguments(parser)
-    parser.add_argument("--speed", type=float, default=0.05,
+    parser.add_argument("--speed", type=number("positive", "m/s"), default=0.05,
                         help="forward speed V [m/s] (default: 0.05, as the thesis)")
-    parser.add_argument("--amplitude", type=float, default=1.0,
+    parser.add_argument("--amplitude", type=number(), default=1.0,
                         help="step size: deg for side_slip and yaw, deg/m for turn_slip "
                              "(default: 1)")
-    parser.add_argument("--distance", type=float, default=2.0,
+    parser.add_argument("--distance", type=number("positive", "m"), default=2.0,
                         help="travelled distance to simulate [m] (default: 2)")
-    parser.add_argument("--samples", type=int, default=2001,
-                        help="output points (default 2001)")
+    parser.add_argument("--samples", type=whole_number(2, MAX_SAMPLES), default=2001,
+                        help=f"output points, 2 to {MAX_SAMPLES} (default 2001)")
 
 
 def step_run(args: argparse.Namespace) -> int:
     from shimmy_drake.parameters import load_system
 
-    system = load_system(args.system, args.overrides)
+    system = require_kind(args, load_system(args.system, args.overrides), System,
+                          "a tyre on the rig (e.g. passenger_car_tyre)")
     tyres = one_tyre_for_json(args)
-    speed = positive(args.speed, "--speed", "m/s")
-    distance = positive(args.distance, "--distance", "m")
-    if args.samples < 2:
-        raise ShimmyError(f"--samples {args.samples}: must be at least 2")
     amplitude = np.radians(args.amplitude)  # rad, or 1/m from deg/m for turn slip
-    responses = step_responses(system, tyres, args.input, amplitude=amplitude, speed=speed,
-                               distance=distance, samples=args.samples)
+    responses = step_responses(system, tyres, args.input, amplitude=amplitude,
+                               speed=args.speed, distance=args.distance, samples=args.samples)
     return emit(args, lambda: step_document(responses[0]),
                 lambda: write_steps(responses, system, args.out))
 
@@ -165,12 +168,14 @@ def bode_arguments(parser: argparse.ArgumentParser) -> None:
                         help="forward speed(s) [m/s] (default: 25, 59 and 92 km/h)")
     parser.add_argument("--frequency", default="0.1:100:300", metavar="START:STOP:N",
                         help="frequency grid [Hz], log spaced (default: 0.1:100:300)")
+    grid_limit_option(parser, 1_000_000)
 
 
 def bode_run(args: argparse.Namespace) -> int:
     from shimmy_drake.parameters import load_system
 
-    system = load_system(args.system, args.overrides)
+    system = require_kind(args, load_system(args.system, args.overrides), System,
+                          "a tyre on the rig (e.g. passenger_car_tyre)")
     tyres = one_tyre_for_json(args)
     chosen = speeds(args.speed)
     grid = parse_range(args.frequency, "--frequency")
@@ -179,6 +184,10 @@ def bode_run(args: argparse.Namespace) -> int:
     frequency_hz = np.geomspace(grid[0], grid[-1], len(grid))
     if args.json and len(chosen) != 1:
         raise ShimmyError("--json prints the response at one speed: give one --speed")
+    # Per point: the 3 complex loads, in the arrays, the table and the JSON document.
+    shape = (len(tyres), len(chosen), len(frequency_hz))
+    check_grid("--tyre/--speed/--frequency", shape, args.max_points,
+               np.prod(shape) * 600, "frequency responses")
     by_speed = {v: bode_responses(system, tyres, args.input, v, frequency_hz) for v in chosen}
     return emit(args, lambda: bode_document(by_speed[chosen[0]][0][0]),
                 lambda: write_bode(by_speed, system, args.out))

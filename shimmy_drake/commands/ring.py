@@ -10,7 +10,16 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from shimmy_drake.commands.common import Command, emit, output_options, parse_range, system_options
+from shimmy_drake.commands.common import (
+    Command,
+    check_grid,
+    emit,
+    grid_limit_option,
+    output_options,
+    parse_range,
+    system_options,
+    whole_number,
+)
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.io.output import save_figure, write_csv
 from shimmy_drake.parameters.ring import FlexibleRingSystem
@@ -106,10 +115,11 @@ def arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--speeds", default="0:100:51", metavar="START:STOP:N",
                         help="angular speeds of the Campbell diagram [rad/s] "
                              "(default: 0:100:51)")
-    parser.add_argument("--harmonics", type=int, metavar="N",
+    parser.add_argument("--harmonics", type=whole_number(1, 100), metavar="N",
                         help="highest circumferential harmonic, n = 0..N (default: the "
                              "system's)")
     output_options(parser, json_help="with --campbell: print one JSON document")
+    grid_limit_option(parser, 100_000)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -128,6 +138,9 @@ def run(args: argparse.Namespace) -> int:
                           "(rad/s)")
     if args.json and not args.campbell:
         raise ShimmyError("ring --json prints the Campbell diagram: add --campbell")
+    # Per speed: the eigenvalues of the ring's harmonics (a few hundred numbers).
+    check_grid("--speeds", (len(speeds),), args.max_points, len(speeds) * 4096,
+               "Campbell diagram eigenvalue problems")
     if not args.campbell:
         return emit(args, None, lambda: ring_figures(system, speeds, args.out,
                                                      args.harmonics))

@@ -4,19 +4,22 @@ as JSON, or as a CSV table and PNG figures."""
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from shimmy_drake.commands.common import (
     Command,
+    OutputFile,
     emit,
     load,
+    number,
     output_options,
-    positive,
     system_options,
     tyre_option,
+    whole_number,
 )
-from shimmy_drake.errors import ShimmyError
+from shimmy_drake.errors import OptionError, ShimmyError
 from shimmy_drake.io.output import save_figure, write_csv
 
 if TYPE_CHECKING:  # imported by run and write: the parser needs neither Drake nor matplotlib
@@ -61,61 +64,89 @@ def write(transient: Transient, system, tyre: str, out: Path) -> list[Path]:
 def arguments(parser: argparse.ArgumentParser) -> None:
     system_options(parser)
     tyre_option(parser, many=False)
-    parser.add_argument("--duration", type=float, default=2.0, help="[s] (default: 2)")
+    parser.add_argument("--duration", type=number("positive", "s"), default=2.0,
+                        help="[s] (default: 2)")
     parser.add_argument("--initial", action="append", default=[], metavar="STATE=VALUE",
                         help="initial state, e.g. psi_a=0.01 (may repeat; SI units)")
     parser.add_argument("--pulse", metavar="MOMENT:START:STOP",
                         help="steering moment pulse [N m] from START to STOP [s]")
     parser.add_argument("--integrator", default="runge_kutta3",
                         help="Drake integration scheme (default: runge_kutta3)")
-    parser.add_argument("--accuracy", type=float, default=1e-6,
+    parser.add_argument("--accuracy", type=number("positive"), default=1e-6,
                         help="integrator target accuracy (default: 1e-6)")
-    parser.add_argument("--samples", type=int, default=1001, help="output points")
-    parser.add_argument("--html", type=Path, metavar="FILE",
+    parser.add_argument("--samples", type=whole_number(2, MAX_SAMPLES), default=1001,
+                        help=f"output points, 2 to {MAX_SAMPLES} (default: 1001)")
+    parser.add_argument("--html", type=OutputFile, metavar="FILE",
                         help="also write an animated 3D view (self-contained HTML, Meshcat)")
-    parser.add_argument("--magnify", type=float, default=20.0,
+    parser.add_argument("--magnify", type=number("positive"), default=20.0,
                         help="magnification of the motion in the 3D view (default: 20)")
     output_options(parser)
 
 
+# Most output points of one run: the table and figure stay a few hundred MB at most.
+MAX_SAMPLES = 1_000_000
+
+
 def _initial_states(items: list[str]) -> dict[str, float]:
-    """``--initial STATE=VALUE`` options as a dict."""
+    """``--initial STATE=VALUE`` options as a dict, each value a finite number."""
     initial = {}
     for item in items:
         name, sep, value = item.partition("=")
         try:
             initial[name.strip()] = float(value)
-        except ValueError as error:
-            raise ShimmyError(f"--initial '{item}': expected STATE=NUMBER, e.g. "
-                              "psi_a=0.01") from error
-        if not sep:
-            raise ShimmyError(f"--initial '{item}': expected STATE=NUMBER")
+        except ValueError:
+            initial[name.strip()] = math.nan
+        if not sep or not math.isfinite(initial[name.strip()]):
+            raise OptionError("--initial", f"'{item}'", "expected STATE=NUMBER with a finite "
+                                                        "number, e.g. psi_a=0.01")
     return initial
+
+
+def _pulse(text: str | None):
+    """``--pulse MOMENT:START:STOP``: finite numbers, 0 <= START < STOP [s]."""
+    from shimmy_drake.nonlinear.simulation import SteeringPulse
+
+    if text is None:
+        return None
+    try:
+        moment, start, stop = (float(v) for v in text.split(":"))
+    except ValueError:
+        moment = start = stop = math.nan
+    if not all(math.isfinite(v) for v in (moment, start, stop)) or not 0.0 <= start < stop:
+        raise OptionError("--pulse", f"'{text}'", "expected MOMENT:START:STOP [N m, s, s], "
+                                                  "finite, with 0 <= START < STOP, e.g. "
+                                                  "200:0:0.01")
+    return SteeringPulse(moment, start, stop)
+
+
+def _check_combination(args: argparse.Namespace, initial: dict, pulse) -> None:
+    """Options that are each fine but make no sense together."""
+    if args.json and args.html is not None:
+        raise OptionError("--html", args.html, "--json prints the response and writes no "
+                                               "file: drop --json or --html")
+    if pulse is None and not any(initial.values()):
+        raise OptionError("--initial/--pulse", None, "the system starts at rest with no "
+                                                     "input, so the response is all zero: "
+                                                     "give --initial STATE=VALUE (e.g. "
+                                                     "psi_a=0.01) or --pulse")
 
 
 def run(args: argparse.Namespace) -> int:
     from pydrake.systems.analysis import GetIntegrationSchemes
 
     from shimmy_drake.diagrams import build_front_axle
-    from shimmy_drake.nonlinear.simulation import SteeringPulse, simulate
+    from shimmy_drake.nonlinear.simulation import simulate
 
-    system = load(args)
-    duration = positive(args.duration, "--duration", "s")
+    initial, pulse = _initial_states(args.initial), _pulse(args.pulse)
+    _check_combination(args, initial, pulse)
     if args.integrator not in GetIntegrationSchemes():
         raise ShimmyError(f"--integrator {args.integrator}: choose one of "
                           f"{', '.join(GetIntegrationSchemes())}")
-    initial = _initial_states(args.initial)
-    pulse = None
-    if args.pulse:
-        try:
-            pulse = SteeringPulse(*(float(v) for v in args.pulse.split(":")))
-        except (TypeError, ValueError) as error:
-            raise ShimmyError(f"--pulse '{args.pulse}': expected MOMENT:START:STOP, "
-                              "e.g. 200:0:0.01") from error
+    system = load(args)
     model = build_front_axle(system, args.tyre)
-    transient = simulate(model, duration=duration, initial=initial, pulse=pulse,
+    transient = simulate(model, duration=args.duration, initial=initial, pulse=pulse,
                          integrator=args.integrator, accuracy=args.accuracy,
-                         samples=max(args.samples, 2))
+                         samples=args.samples)
 
     def files() -> list[Path]:
         paths = write(transient, system, args.tyre, args.out)
@@ -123,8 +154,7 @@ def run(args: argparse.Namespace) -> int:
             from shimmy_drake.plots.animation import write_animation
 
             paths.append(write_animation(model, transient, args.html,
-                                         magnification=positive(args.magnify, "--magnify",
-                                                                "-")))
+                                         magnification=args.magnify))
         return paths
 
     return emit(args, lambda: document(transient), files)

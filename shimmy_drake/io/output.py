@@ -1,29 +1,96 @@
 """Results written atomically: a file is either absent, the old one, or complete.
 
 Each writer writes a temporary file beside the target and renames it over the target, so an
-interrupted run never leaves a half-written report, CSV or figure behind.
+interrupted run never leaves a half-written report, CSV or figure behind. The file gets the
+mode a plain ``open`` would give it (0666 less the umask), not the temporary file's 0600.
+A folder or disk that refuses the file is an :class:`~shimmy_drake.errors.OutputError`
+naming the path and the reason; :func:`check_folder` and :func:`check_file` find the causes
+that can be known before anything is computed.
 """
 
 import contextlib
 import csv
-import io
 import os
 import tempfile
 from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
 
+from shimmy_drake.errors import OutputError
+
+# The paths written by this process, in order (what an interrupted command has kept).
+WRITTEN: list[Path] = []
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _reason(error: OSError) -> str:
+    return error.strerror or str(error)
+
+
+def _check_creatable(folder: Path, option: str | None, shown: Path) -> None:
+    """``folder`` is, or can be made, a folder we can write in: tried by making the missing
+    folders and a file in it, all removed again (a refused command leaves nothing behind)."""
+    folder = Path(os.path.abspath(folder))
+    missing, base = [], folder
+    while not base.exists() and base != base.parent:
+        missing.append(base)
+        base = base.parent
+    if not base.is_dir():
+        what = "the output folder" if base == folder else "a parent"
+        raise OutputError(shown, f"{what} {base} is a file, not a folder", option)
+    created = []
+    try:
+        for path in reversed(missing):
+            path.mkdir()
+            created.append(path)
+        handle, probe = tempfile.mkstemp(dir=folder, prefix=".probe.", suffix=".tmp")
+        os.close(handle)
+        os.remove(probe)
+    except OSError as error:
+        raise OutputError(shown, f"cannot write in {folder}: {_reason(error)}", option) \
+            from error
+    finally:
+        for path in reversed(created):
+            path.rmdir()
+
+
+def check_folder(folder: Path, option: str | None = "--out") -> None:
+    """Refuse, before any work, an output folder that cannot hold files: it is a file, a
+    parent is a file, or it cannot be made or written (permissions, read-only file
+    system)."""
+    _check_creatable(Path(folder), option, Path(folder))
+
+
+def check_file(path: Path, option: str | None = None) -> None:
+    """Refuse, before any work, an output file that cannot be written: a folder of that
+    name, or a folder it cannot be created in."""
+    path = Path(path)
+    if path.is_dir():
+        raise OutputError(path, "a folder, not a file name", option)
+    _check_creatable(path.parent, option, path)
+
 
 @contextlib.contextmanager
 def _atomic_path(path: Path) -> Iterator[Path]:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(handle)
+    temporary = None
     try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.",
+                                             suffix=".tmp")
+        os.fchmod(handle, 0o666 & ~_umask())
+        os.close(handle)
         yield Path(temporary)
         os.replace(temporary, path)
+    except OSError as error:
+        raise OutputError(path, f"cannot be written: {_reason(error)}") from error
     finally:
-        if os.path.exists(temporary):
+        if temporary is not None and os.path.exists(temporary):
             os.remove(temporary)
+    WRITTEN.append(path)
 
 
 def write_text(path: Path, text: str) -> Path:
@@ -34,12 +101,13 @@ def write_text(path: Path, text: str) -> Path:
 
 
 def write_csv(path: Path, header: Sequence[str], rows: Iterable[Sequence]) -> Path:
-    """Write a CSV file with a header row atomically; returns the path."""
-    buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(header)
-    writer.writerows(rows)
-    return write_text(path, buffer.getvalue())
+    """Write a CSV file with a header row atomically, streaming ``rows`` (an iterator keeps
+    the memory of a large table bounded); returns the path."""
+    with _atomic_path(Path(path)) as temporary, open(temporary, "w", newline="") as handle:
+        writer = csv.writer(handle, lineterminator="\n")
+        writer.writerow(header)
+        writer.writerows(rows)
+    return Path(path)
 
 
 def write_columns(path: Path, header: Sequence[str], columns: Sequence) -> Path:

@@ -7,10 +7,23 @@ import time
 _INTERVAL = 0.5
 
 
+# The progress lines left open (written without their newline), to be ended before any
+# other message on the same stream.
+_OPEN: set["Progress"] = set()
+
+
+def end_lines() -> None:
+    """End an unfinished progress line, so that the next message starts on its own line."""
+    for progress in list(_OPEN):
+        progress.stream.write("\n")
+        progress.stream.flush()
+        _OPEN.discard(progress)
+
+
 class Progress:
     """``label: done/total (percent), elapsed, rate, time left`` rewritten in place on
-    stderr, at most every half second, and once more when done. ``done``: what a resumed job
-    had finished before (not counted in the rate)."""
+    stderr, at most every half second, and once more when done (then the line ends).
+    ``done``: what a resumed job had finished before (not counted in the rate)."""
 
     def __init__(self, label: str, total: int, stream=None, done: int = 0):
         self.label, self.total, self.done, self.initial = label, total, done, done
@@ -32,3 +45,7 @@ class Progress:
                           f"{rate:.3g}/s" + ("" if finished else left)
                           + ("\n" if finished else ""))
         self.stream.flush()
+        if finished:
+            _OPEN.discard(self)
+        else:
+            _OPEN.add(self)

@@ -60,6 +60,10 @@ def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float
     if unknown:
         raise ShimmyError(f"--initial {', '.join(unknown)}: not a state; the states are "
                           f"{', '.join(model.state_names)}")
+    if abs(initial.get("psi_a", 0.0)) > MAX_STEERING_ANGLE:
+        raise ShimmyError(f"--initial psi_a={initial['psi_a']:g}: beyond the "
+                          f"{MAX_STEERING_ANGLE} rad limit of the small-angle models "
+                          "(thesis sec. 4.2); give a smaller steering angle")
     diagram = model.diagram
     simulator = Simulator(diagram)
     context = simulator.get_mutable_context()
@@ -82,7 +86,7 @@ def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float
     rim_force = model.tyre.GetOutputPort("rim_force")
     steering = model.state_names.index("psi_a")
     for k, t in enumerate(times):
-        simulator.AdvanceTo(t)
+        _advance(simulator, t, accuracy)
         history[:, k] = diagram_context.get_continuous_state_vector().CopyToVector()
         forces[:, k] = rim_force.Eval(tyre_context)
         if not np.all(np.isfinite(history[:, k])) or abs(history[steering, k]) > \
@@ -99,6 +103,19 @@ def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float
     linear = None if fitted is None else min(
         candidates, key=lambda c: abs(c.frequency_hz - fitted.frequency_hz))
     return Transient(times, states, forces, fitted, linear)
+
+
+def _advance(simulator: Simulator, time: float, accuracy: float) -> None:
+    """``AdvanceTo(time)``; Drake's failure of the integration (a step size below the
+    minimum, a NaN force) is one line naming what to change."""
+    try:
+        simulator.AdvanceTo(time)
+    except RuntimeError as error:
+        reason = str(error).split(". ")[0].strip().rstrip(".")
+        raise ShimmyError(
+            f"simulation failed at t = {simulator.get_context().get_time():.4g} s with "
+            f"--accuracy {accuracy:g}: Drake: {reason}; try another --accuracy (e.g. 1e-6) "
+            "or --integrator, or check the --initial and --set values") from error
 
 
 def fit_oscillation(time: np.ndarray, signal: np.ndarray,

@@ -15,7 +15,7 @@ from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
-from shimmy_drake.errors import ShimmyError
+from shimmy_drake.errors import ParameterError, ShimmyError
 from shimmy_drake.parameters.castered import CasteredWheelSystem
 from shimmy_drake.parameters.front_axle import System
 from shimmy_drake.parameters.ring import FlexibleRingSystem
@@ -39,6 +39,9 @@ def system_path(system: str | Path) -> Path:
     if str(system) in builtin_systems():
         return SYSTEMS_DIR / f"{system}.yaml"
     path = Path(system)
+    if path.is_dir():
+        raise ShimmyError(f"system '{system}': a folder, not a system file; give a YAML file "
+                          f"or a built-in system ({', '.join(builtin_systems())})")
     if not path.is_file():
         raise ShimmyError(
             f"system '{system}': no such file, and not a built-in system "
@@ -60,7 +63,7 @@ def load_system(system: str | Path = "passenger_car", overrides: Sequence[str] =
     source = str(path)
     try:
         text = path.read_text()
-    except OSError as error:
+    except (OSError, UnicodeDecodeError) as error:
         raise ShimmyError(f"{source}: cannot be read: {error}") from error
     return load_system_text(text, source, overrides)
 
@@ -72,7 +75,11 @@ def load_system_text(text: str, source: str, overrides: Sequence[str] = ()) -> A
 
     schema = schema_of_text(text)
     check_tree(text, schema, source)
-    result = yaml_load_typed(schema=schema, data=text)
+    try:
+        result = yaml_load_typed(schema=schema, data=text)
+    except (RuntimeError, TypeError, ValueError) as error:  # what check_tree let through
+        raise ShimmyError(f"{source}: cannot be loaded: {' '.join(str(error).split())}") \
+            from error
     result = apply_overrides(result, overrides)
     validate(result, source)
     return result
@@ -87,15 +94,24 @@ def schema_of_text(text: str) -> type:
 
 def apply_overrides(system: Any, overrides: Sequence[str]) -> Any:
     """Layer ``KEY=VALUE`` strings (``axle.caster_deg=3.5``) on top of a system with a second
-    ``yaml_load_typed`` (Drake's pattern for command-line overrides)."""
+    ``yaml_load_typed`` (Drake's pattern for command-line overrides).
+
+    A bad override raises :class:`~shimmy_drake.errors.ParameterError` with ``override`` set
+    to the ``KEY=VALUE`` text (the command line words it as its ``--set`` option)."""
     from pydrake.common.yaml import yaml_dump, yaml_load_typed
 
     for item in overrides:
         key, sep, value = item.partition("=")
+        key, source = key.strip(), f"override '{item}'"
         if not sep:
-            raise ShimmyError(f"--set '{item}': expected KEY=VALUE, e.g. axle.caster_deg=3.5")
-        key, source = key.strip(), f"--set {item}"
-        checked = check_value(key, value.strip(), field_of(key, source, type(system)), source)
+            raise ParameterError(source, key, None, "expected KEY=VALUE", override=item,
+                                 detail="expected KEY=VALUE, e.g. axle.caster_deg=3.5")
+        try:
+            checked = check_value(key, value.strip(), field_of(key, source, type(system)),
+                                  source)
+        except ParameterError as error:
+            raise ParameterError(source, error.key, error.value, error.rule, override=item,
+                                 detail=error.detail) from None
         system = yaml_load_typed(schema=type(system), data=yaml_dump(_nested(key, checked)),
                                  defaults=system)
     return system
@@ -144,14 +160,14 @@ def field_of(key: str, source: str, schema: type = System) -> dataclasses.Field:
     for part in key.split("."):
         fields = {f.name: f for f in dataclasses.fields(cls)} if cls else {}
         if part not in fields:
-            raise ShimmyError(
-                f"{source}: unknown key '{key}'; known keys: "
-                f"{', '.join(parameter_keys(schema))}"
-            )
+            raise ParameterError(source, key, None, "unknown key",
+                                 detail=f"unknown key '{key}'; known keys: "
+                                        f"{', '.join(parameter_keys(schema))}")
         parameter = fields[part]
         cls = _section_type(cls, part)
     if cls is not None:
-        raise ShimmyError(f"{source}: key '{key}' is a section; name one of its keys")
+        raise ParameterError(source, key, None, "a section",
+                             detail=f"key '{key}' is a section; name one of its keys")
     return parameter
 
 

@@ -10,10 +10,13 @@ import dataclasses
 import enum
 import functools
 import math
+import reprlib
 import typing
 from typing import Any
 
-from shimmy_drake.errors import ShimmyError
+import yaml
+
+from shimmy_drake.errors import ParameterError, ShimmyError
 
 
 class Rule(enum.Enum):
@@ -67,21 +70,66 @@ def _describe(field: dataclasses.Field) -> str:
     return f" ({symbol}, {unit})" if symbol and unit else ""
 
 
-def check_tree(text: str, cls: type, source: str) -> None:
-    """Check raw YAML text against the schema: unknown keys, missing keys, wrong types."""
-    from pydrake.common.yaml import yaml_load  # here: the parser imports no Drake
+def _broken(source: str, key: str, value: Any, field: dataclasses.Field,
+            rule: str) -> ParameterError:
+    """The error of ``key`` = ``value`` breaking ``rule``, worded with the field's symbol."""
+    shown = "has no value" if value is None else f"= {reprlib.repr(value)}"
+    return ParameterError(source, key, value, rule,
+                          detail=f"key '{key}' {shown}{_describe(field)}: {rule}")
 
+
+def check_tree(text: str, cls: type, source: str) -> None:
+    """Check raw YAML text against the schema: syntax, duplicate, unknown and missing keys,
+    wrong types."""
+    _check_mapping(parse_yaml(text, source), cls, source, "")
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """PyYAML's safe loader (the one Drake's ``yaml_load`` builds on) refusing a key given
+    twice in one mapping, which YAML forbids and the safe loader silently overwrites."""
+
+    def construct_mapping(self, node, deep=False):
+        seen: dict[Any, int] = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            line = key_node.start_mark.line + 1
+            try:
+                first = seen.setdefault(key, line)
+            except TypeError:  # an unhashable key; the safe loader words it
+                break
+            if first != line:
+                raise ShimmyError(f"{self.name}: duplicate key '{key}' at line {line} "
+                                  f"(first given at line {first}): each key may appear "
+                                  "only once")
+        return super().construct_mapping(node, deep)
+
+
+def parse_yaml(text: str, source: str) -> Any:
+    """The YAML tree of ``text`` (``{}`` when empty); a syntax error or a duplicate key is one
+    line naming ``source``, the line and the column."""
+    if not text.strip():
+        return {}
+    loader = _StrictLoader(text)
+    loader.name = source
     try:
-        tree = yaml_load(data=text) if text.strip() else {}
-    except Exception as error:  # the YAML parser's own error, with its line number
-        raise ShimmyError(f"{source}: not valid YAML: {error}") from error
-    _check_mapping(tree, cls, source, "")
+        return loader.get_single_data()
+    except yaml.MarkedYAMLError as error:
+        mark = error.problem_mark or error.context_mark
+        where = "" if mark is None else f" at line {mark.line + 1}, column {mark.column + 1}"
+        problem = error.problem or error.context or "syntax error"
+        raise ShimmyError(f"{source}: not valid YAML{where}: {problem}") from error
+    except yaml.YAMLError as error:  # e.g. a character YAML does not allow
+        raise ShimmyError(f"{source}: not valid YAML: {' '.join(str(error).split())}") \
+            from error
+    finally:
+        loader.dispose()
 
 
 def _check_mapping(tree: Any, cls: type, source: str, prefix: str) -> None:
     where = f"section '{prefix[:-1]}'" if prefix else "the top level"
     if not isinstance(tree, dict):
-        raise ShimmyError(f"{source}: {where} must be a mapping of keys to values, not {tree!r}")
+        raise ShimmyError(f"{source}: {where} must be a mapping of keys to "
+                          f"values, not {reprlib.repr(tree)}")
     fields = {f.name: f for f in dataclasses.fields(cls)}
     for key in tree:
         if key not in fields:
@@ -94,7 +142,8 @@ def _check_mapping(tree: Any, cls: type, source: str, prefix: str) -> None:
         nested = _nested(cls, name)
         if name not in tree:
             if field.metadata.get("required"):
-                raise ShimmyError(f"{source}: missing key '{key}'{_describe(field)}")
+                raise ParameterError(source, key, None, "missing",
+                                     detail=f"missing key '{key}'{_describe(field)}")
             continue
         if nested is not None:
             _check_mapping(tree[name], nested, source, key + ".")
@@ -113,10 +162,12 @@ def check_value(key: str, value: Any, field: dataclasses.Field, source: str) -> 
         value = _parse_scalar(value)
     if value is None and _allows_none(hint):
         return None
+    if value is None:
+        raise _broken(source, key, value, field, field.metadata["rule"].value)
     value = _convert(key, value, expected, field, source)
     rule: Rule = field.metadata["rule"]
     if not rule.holds(value):
-        raise ShimmyError(f"{source}: key '{key}' = {value!r}{_describe(field)}: {rule.value}")
+        raise _broken(source, key, value, field, rule.value)
     return value
 
 
@@ -148,4 +199,4 @@ def _convert(key: str, value: Any, expected: type, field: dataclasses.Field, sou
     if expected is str and isinstance(value, str):
         return value
     kind = {float: "a number", int: "a whole number", str: "a text"}[expected]
-    raise ShimmyError(f"{source}: key '{key}' = {value!r}{_describe(field)}: must be {kind}")
+    raise _broken(source, key, value, field, f"must be {kind}")
