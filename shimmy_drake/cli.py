@@ -12,7 +12,7 @@ import sys
 from collections.abc import Sequence
 
 from shimmy_drake.commands import COMMANDS
-from shimmy_drake.commands.common import Command, check_outputs, interrupted
+from shimmy_drake.commands.common import Command, check_outputs, interrupted, start_run
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.io.progress import end_lines
 
@@ -71,6 +71,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     usage error); 130 interrupted by Ctrl-C (one line naming what was kept).
     """
     argv = sys.argv[1:] if argv is None else list(argv)
+    start_run()
     try:
         try:
             args = build_parser(argv).parse_args(argv)
@@ -86,7 +87,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                      "grid, fewer points or fewer speeds")
     except KeyboardInterrupt:
         end_lines()
-        print(f"shimmy-drake: {interrupted()}", file=sys.stderr)
+        print(f"shimmy-drake: {interrupted(argv)}", file=sys.stderr)
         return 130
     except BrokenPipeError:  # the reader of stdout went away (e.g. | head)
         sys.stderr.close()

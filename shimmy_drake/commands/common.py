@@ -123,22 +123,31 @@ def _gib(size: float) -> str:
     return f"{size / 2**30:.3g} GiB"
 
 
-# Callbacks naming what an interrupted command kept beyond its written files.
-_INTERRUPT_NOTES: list[Callable[[], str | None]] = []
+# Callbacks naming what an interrupted command kept beyond its written files, given the
+# command's arguments.
+_INTERRUPT_NOTES: list[Callable[[Sequence[str]], str | None]] = []
 
 
-def on_interrupt(note: Callable[[], str | None]) -> None:
-    """Register ``note()``: a sentence for the Ctrl-C message (None: nothing to add)."""
+def on_interrupt(note: Callable[[Sequence[str]], str | None]) -> None:
+    """Register ``note(argv)``: a sentence for the Ctrl-C message (None: nothing to add)."""
     _INTERRUPT_NOTES.append(note)
 
 
-def interrupted() -> str:
+def start_run() -> None:
+    """Forget the files and notes of an earlier command run in this process."""
+    from shimmy_drake.io.output import WRITTEN
+
+    WRITTEN.clear()
+    _INTERRUPT_NOTES.clear()
+
+
+def interrupted(argv: Sequence[str]) -> str:
     """The Ctrl-C line: the files written so far (all complete) and the registered notes."""
     from shimmy_drake.io.output import WRITTEN
 
     kept = list(dict.fromkeys(str(p) for p in WRITTEN if Path(p).exists()))
     parts = [f"kept {', '.join(kept)}" if kept else "no file written"]
-    parts += [text for text in (note() for note in _INTERRUPT_NOTES) if text]
+    parts += [text for text in (note(argv) for note in _INTERRUPT_NOTES) if text]
     return "interrupted (Ctrl-C); " + "; ".join(parts)
 
 

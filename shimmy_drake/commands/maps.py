@@ -297,7 +297,7 @@ def map_run(args: argparse.Namespace) -> int:
               f"{discarded} of {result.max_real.size} grid points", file=sys.stderr)
     else:
         if not args.json:
-            on_interrupt(lambda: _resume_note(args, sys.argv[1:]))
+            on_interrupt(lambda argv: _resume_note(args, argv))
         result = run_map(system, args.tyre, x, y, chosen, out=None if args.json else args.out,
                          resume=args.resume, threads=threads, limit=args.max_points,
                          json=args.json)

@@ -84,9 +84,10 @@ def check_tree(text: str, cls: type, source: str) -> None:
     _check_mapping(parse_yaml(text, source), cls, source, "")
 
 
-class _StrictLoader(yaml.SafeLoader):
-    """PyYAML's safe loader (the one Drake's ``yaml_load`` builds on) refusing a key given
-    twice in one mapping, which YAML forbids and the safe loader silently overwrites."""
+class _StrictLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """PyYAML's safe loader (the one Drake's ``yaml_load`` builds on; its libyaml parser
+    where installed, several times faster) refusing a key given twice in one mapping, which
+    YAML forbids and the safe loader silently overwrites."""
 
     def construct_mapping(self, node, deep=False):
         seen: dict[Any, int] = {}

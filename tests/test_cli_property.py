@@ -1,0 +1,177 @@
+"""Property: whatever the arguments, ``main()`` exits 0 or 2, never with a traceback; on 2
+it prints exactly one error line; and ``--out`` never holds an incomplete file (issue 15).
+
+The generated commands are cheap (a few grid points, short durations) and most of them are
+refused while the options are checked, so that 500 examples take well under a minute: they
+mix valid and invalid option values, ``--set`` with every schema key and random strings,
+numbers, NaN, inf, empty and huge values, and mutated copies of the built-in system files
+(deleted, duplicated and retyped keys, syntax errors).
+"""
+
+import contextlib
+import io
+import os
+import shutil
+import tempfile
+import traceback
+from pathlib import Path
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from shimmy_drake.cli import main
+from shimmy_drake.parameters import (
+    SYSTEMS_DIR,
+    CasteredWheelSystem,
+    FlexibleRingSystem,
+    System,
+    parameter_keys,
+)
+
+EXAMPLES = int(os.environ.get("SHIMMY_EXAMPLES", "500"))
+KEYS = sorted({*parameter_keys(System), *parameter_keys(CasteredWheelSystem),
+               *parameter_keys(FlexibleRingSystem)})
+TYRES = ["straight_tangent", "von_schlippe", "rigid_ring", "stretched_string",
+         "point_contact", "nonsense"]
+SYSTEM_FILES = sorted(SYSTEMS_DIR.glob("*.yaml"))
+RETYPED = ["[1, 2]", "{a: 1}", "yes", "'x'", "", "1e400", ".nan"]
+
+numbers = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True).map(repr),
+    st.integers(-10**30, 10**30).map(str),
+    st.sampled_from(["", "nan", "inf", "-inf", "1e400", "-0", "0", "1", "0.5", "2", "-1",
+                     "25", "1e-300", "abc", "1,2", "~", "null", "[1]", "{a: 1}", " 3 "]),
+)
+texts = st.text(st.characters(blacklist_categories=("Cs",)), max_size=12)
+values = st.one_of(numbers, texts)
+# START:STOP:N ranges, small N (cheap when valid) or wild.
+ranges = st.one_of(
+    st.builds(lambda a, b, n: f"{a}:{b}:{n}", st.sampled_from(["0.5", "1", "5", "-3", "nan"]),
+              st.sampled_from(["2", "20", "1", "inf"]),
+              st.sampled_from(["2", "3", "1", "0", "-4", "x", "100000000000"])),
+    values,
+)
+axes = st.builds(lambda key, grid: f"{key}={grid}",
+                 st.one_of(st.sampled_from(["speed", "axle.caster_deg", "axle.yaw_stiffness",
+                                            "tyre.cornering_stiffness"]), st.sampled_from(KEYS),
+                           texts), ranges)
+settings_ = st.builds(lambda key, value: f"{key}={value}",
+                      st.one_of(st.sampled_from(KEYS), texts), values)
+
+
+@st.composite
+def mutated_system(draw) -> str:
+    """A built-in system file with one or two lines deleted, duplicated, retyped or broken."""
+    lines = draw(st.sampled_from(SYSTEM_FILES)).read_text().splitlines()
+    for _ in range(draw(st.integers(1, 2))):
+        i = draw(st.integers(0, len(lines) - 1))
+        kind = draw(st.sampled_from(["delete", "duplicate", "retype", "syntax"]))
+        key, sep, _ = lines[i].partition(":")
+        if kind == "delete":
+            del lines[i]
+        elif kind == "duplicate":
+            lines.insert(i, lines[i])
+        elif kind == "retype" and sep:
+            lines[i] = f"{key}: {draw(st.sampled_from(RETYPED))}"
+        else:
+            lines[i] = lines[i] + draw(st.sampled_from([" [", ": :", "\t- x", " {", " &a *b"]))
+    return "\n".join(lines) + "\n"
+
+
+def options(**menu) -> st.SearchStrategy[list[str]]:
+    """A random subset of ``--name value`` pairs (value None: a flag)."""
+    pairs = [st.just([f"--{name.replace('_', '-')}"]) if value is None else
+             st.builds(lambda v, n=name: [f"--{n.replace('_', '-')}", v], value)
+             for name, value in menu.items()]
+    return st.lists(st.one_of(pairs), max_size=4).map(lambda xs: [t for x in xs for t in x])
+
+
+common = {"set": settings_, "system": st.one_of(st.sampled_from(
+    [p.stem for p in SYSTEM_FILES]), st.just("MUTATED"), texts), "json": None}
+commands = st.one_of(
+    st.tuples(st.just(["modes", "--tyre"]), st.sampled_from(TYRES),
+              options(**common, speed=values, delay=st.sampled_from(["pade", "smiley"]))),
+    st.tuples(st.just(["map", "--tyre"]), st.sampled_from(TYRES),
+              options(**common, x=axes, y=axes, speed=values, max_points=numbers,
+                      resume=None)),
+    st.tuples(st.just(["sweep", "--tyre"]), st.sampled_from(TYRES),
+              options(**common, param=axes, speed=values, max_points=numbers)),
+    st.tuples(st.just(["simulate", "--duration", "0.02", "--samples", "5", "--tyre"]),
+              st.sampled_from(TYRES),
+              options(**common, initial=st.builds(lambda s, v: f"{s}={v}",
+                                                  st.sampled_from(["psi_a", "y_a", "q"]),
+                                                  numbers),
+                      pulse=ranges, samples=numbers, accuracy=numbers, html=texts,
+                      magnify=numbers, integrator=texts)),
+    st.tuples(st.just(["step", "--distance", "0.02", "--samples", "5", "--tyre",
+                       "von_schlippe", "--input"]),
+              st.sampled_from(["yaw", "side_slip", "turn_slip", "x"]),
+              options(**common, speed=numbers, amplitude=numbers, samples=numbers,
+                      distance=numbers)),
+    st.tuples(st.just(["bode", "--frequency", "1:2:2", "--speed", "5", "--tyre",
+                       "von_schlippe", "--input"]),
+              st.sampled_from(["yaw", "side_slip", "x"]),
+              options(**common, speed=values, frequency=ranges)),
+    st.tuples(st.just(["curves", "--slip", "1:2:2", "--loads"]), values,
+              options(**common, law=texts, slip=ranges)),
+    st.tuples(st.just(["ring", "--campbell", "--speeds"]), ranges,
+              options(**common, harmonics=numbers)),
+)
+# One run in ten writes its files (figures are the slow part); the others print --json.
+writes = st.sampled_from([False] * 9 + [True])
+
+
+def _command_line(drawn, write: bool, system_text: str, folder: Path) -> list[str]:
+    head, first, rest = drawn
+    argv = [*head, first, *rest, "--out", str(folder / "out"), *([] if write else ["--json"])]
+    path = folder / "mutated.yaml"
+    path.write_text(system_text)
+    return [str(path) if a == "MUTATED" else a for a in argv]
+
+
+def run_main(argv: list[str]) -> tuple[int | None, str, str]:
+    """Exit code (None: an exception escaped), stdout, stderr (with any traceback)."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            code = main(argv)
+        except SystemExit as done:
+            code = done.code if isinstance(done.code, int) else 1
+        except BaseException:  # noqa: BLE001 (the property is that nothing escapes)
+            code = None
+            err.write(traceback.format_exc())
+    return code, out.getvalue(), err.getvalue()
+
+
+def check(argv: list[str], folder: Path) -> str | None:
+    """What is wrong with the run of ``argv`` (None: nothing)."""
+    code, _, err = run_main(argv)
+    written = [p for p in (folder / "out").rglob("*") if p.is_file()] \
+        if (folder / "out").exists() else []
+    if code not in (0, 2) or "Traceback" in err:
+        return f"exit {code}: {err.strip().splitlines()[-1:] if err.strip() else ''}"
+    if code == 2:
+        errors = [line for line in err.splitlines() if line.startswith("shimmy-drake")]
+        if len(errors) != 1 or not errors[0].startswith("shimmy-drake: error: "):
+            return f"not one error line: {err!r}"
+        if written:
+            return f"refused but wrote {[p.name for p in written]}"
+    if any(p.name.endswith(".tmp") for p in written):
+        return f"incomplete file left: {[p.name for p in written]}"
+    return None
+
+
+@settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(drawn=commands, write=writes, system_text=mutated_system())
+def test_main_never_escapes_and_refuses_in_one_line(drawn, write, system_text):
+    folder = Path(tempfile.mkdtemp(prefix="shimmy-property-"))
+    cwd = os.getcwd()
+    try:
+        os.chdir(folder)  # relative --html files land in the scratch folder
+        argv = _command_line(drawn, write, system_text, folder)
+        problem = check(argv, folder)
+        assert problem is None, f"shimmy-drake {' '.join(argv)}: {problem}"
+    finally:
+        os.chdir(cwd)
+        shutil.rmtree(folder, ignore_errors=True)
