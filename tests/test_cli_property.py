@@ -42,6 +42,12 @@ numbers = st.one_of(
     st.sampled_from(["", "nan", "inf", "-inf", "1e400", "-0", "0", "1", "0.5", "2", "-1",
                      "25", "1e-300", "abc", "1,2", "~", "null", "[1]", "{a: 1}", " 3 "]),
 )
+# Values of options that set the amount of work: wrong ones, and right ones that stay cheap
+# (a large valid value is a long job, not an error).
+def cheap(*right: str) -> st.SearchStrategy[str]:
+    return st.sampled_from([*right, "0", "-1", "nan", "inf", "", "abc", "1e400", "-0"])
+
+
 texts = st.text(st.characters(blacklist_categories=("Cs",)), max_size=12)
 values = st.one_of(numbers, texts)
 # START:STOP:N ranges, small N (cheap when valid) or wild.
@@ -92,22 +98,23 @@ commands = st.one_of(
     st.tuples(st.just(["modes", "--tyre"]), st.sampled_from(TYRES),
               options(**common, speed=values, delay=st.sampled_from(["pade", "smiley"]))),
     st.tuples(st.just(["map", "--tyre"]), st.sampled_from(TYRES),
-              options(**common, x=axes, y=axes, speed=values, max_points=numbers,
-                      resume=None)),
+              options(**common, x=axes, y=axes, speed=values,
+                      max_points=cheap("1", "5", "10**9"), resume=None)),
     st.tuples(st.just(["sweep", "--tyre"]), st.sampled_from(TYRES),
-              options(**common, param=axes, speed=values, max_points=numbers)),
+              options(**common, param=axes, speed=values, max_points=cheap("1", "5"))),
     st.tuples(st.just(["simulate", "--duration", "0.02", "--samples", "5", "--tyre"]),
               st.sampled_from(TYRES),
               options(**common, initial=st.builds(lambda s, v: f"{s}={v}",
                                                   st.sampled_from(["psi_a", "y_a", "q"]),
                                                   numbers),
-                      pulse=ranges, samples=numbers, accuracy=numbers, html=texts,
-                      magnify=numbers, integrator=texts)),
+                      pulse=ranges, samples=cheap("2", "7", "1000001"),
+                      accuracy=cheap("1e-3", "1e-300", "0.5"), html=texts,
+                      magnify=numbers, integrator=st.one_of(texts, st.just("runge_kutta2")))),
     st.tuples(st.just(["step", "--distance", "0.02", "--samples", "5", "--tyre",
                        "von_schlippe", "--input"]),
               st.sampled_from(["yaw", "side_slip", "turn_slip", "x"]),
-              options(**common, speed=numbers, amplitude=numbers, samples=numbers,
-                      distance=numbers)),
+              options(**common, speed=cheap("0.05", "5"), amplitude=numbers,
+                      samples=cheap("2", "7", "1000001"), distance=cheap("0.01", "0.05"))),
     st.tuples(st.just(["bode", "--frequency", "1:2:2", "--speed", "5", "--tyre",
                        "von_schlippe", "--input"]),
               st.sampled_from(["yaw", "side_slip", "x"]),
@@ -115,7 +122,7 @@ commands = st.one_of(
     st.tuples(st.just(["curves", "--slip", "1:2:2", "--loads"]), values,
               options(**common, law=texts, slip=ranges)),
     st.tuples(st.just(["ring", "--campbell", "--speeds"]), ranges,
-              options(**common, harmonics=numbers)),
+              options(**common, harmonics=cheap("1", "3", "101", "2.5"))),
 )
 # One run in ten writes its files (figures are the slow part); the others print --json.
 writes = st.sampled_from([False] * 9 + [True])

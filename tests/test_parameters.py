@@ -124,7 +124,8 @@ def test_bad_file_names_file_key_value_and_rule(tmp_path, description, edit, key
 
 
 def test_bad_override_names_option_key_value_and_rule():
-    with pytest.raises(ShimmyError, match=re.escape("--set axle.mass=-1: key 'axle.mass' = -1.0")):
+    with pytest.raises(ShimmyError, match=re.escape("override 'axle.mass=-1': key 'axle.mass' = "
+                                                    "-1.0")):
         load_system("passenger_car", ["axle.mass=-1"])
     with pytest.raises(ShimmyError, match="unknown key 'axle.weight'"):
         load_system("passenger_car", ["axle.weight=3"])

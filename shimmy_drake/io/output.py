@@ -58,10 +58,16 @@ def _check_creatable(folder: Path, option: str | None, shown: Path) -> None:
             path.rmdir()
 
 
+def _check_name(path: Path, option: str | None) -> None:
+    if "\0" in str(path) or not str(path).strip():
+        raise OutputError(repr(str(path)), "not a usable file name", option)
+
+
 def check_folder(folder: Path, option: str | None = "--out") -> None:
     """Refuse, before any work, an output folder that cannot hold files: it is a file, a
     parent is a file, or it cannot be made or written (permissions, read-only file
     system)."""
+    _check_name(Path(folder), option)
     _check_creatable(Path(folder), option, Path(folder))
 
 
@@ -69,6 +75,7 @@ def check_file(path: Path, option: str | None = None) -> None:
     """Refuse, before any work, an output file that cannot be written: a folder of that
     name, or a folder it cannot be created in."""
     path = Path(path)
+    _check_name(path, option)
     if path.is_dir():
         raise OutputError(path, "a folder, not a file name", option)
     _check_creatable(path.parent, option, path)

@@ -39,6 +39,8 @@ def system_path(system: str | Path) -> Path:
     if str(system) in builtin_systems():
         return SYSTEMS_DIR / f"{system}.yaml"
     path = Path(system)
+    if "\0" in str(system):
+        raise ShimmyError(f"system {str(system)!r}: not a usable file name")
     if path.is_dir():
         raise ShimmyError(f"system '{system}': a folder, not a system file; give a YAML file "
                           f"or a built-in system ({', '.join(builtin_systems())})")
