@@ -194,7 +194,7 @@ def test_ctrl_c_in_map_keeps_the_partial_file_and_names_the_resume_command(
     assert last.startswith("shimmy-drake: interrupted") and str(partial) in last
     assert "shimmy-drake map " in last and last.endswith("--resume")
     with np.load(partial) as saved:
-        assert saved["done"].sum() == 3  # the rows done before Ctrl-C
+        assert saved["done"].sum() == 4  # the rows done before Ctrl-C (the 4th included)
     monkeypatch.setattr(Progress, "advance", advance)
     code, out, err = run(capsys, *argv, "--resume")
     assert code == 0 and not partial.exists()

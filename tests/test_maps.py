@@ -89,7 +89,7 @@ def test_interrupted_map_resumes_to_the_same_result(tmp_path):
     partial = tmp_path / "map.partial.npz"
     rows = iter(range(1000))
 
-    def interrupt():
+    def interrupt(_count):
         if next(rows) == 17:
             raise KeyboardInterrupt
 
