@@ -114,8 +114,9 @@ def _advance(simulator: Simulator, time: float, accuracy: float) -> None:
         reason = str(error).split(". ")[0].strip().rstrip(".")
         raise ShimmyError(
             f"simulation failed at t = {simulator.get_context().get_time():.4g} s with "
-            f"--accuracy {accuracy:g}: Drake: {reason}; try another --accuracy (e.g. 1e-6) "
-            "or --integrator, or check the --initial and --set values") from error
+            f"--accuracy {accuracy:g}: Drake: {reason}; change --accuracy (1e-6 works for "
+            "the built-in systems) or --integrator, or reduce the --initial and --set "
+            "values") from error
 
 
 def fit_oscillation(time: np.ndarray, signal: np.ndarray,
