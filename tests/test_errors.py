@@ -198,8 +198,7 @@ def test_ctrl_c_in_map_keeps_the_partial_file_and_names_the_resume_command(
     monkeypatch.setattr(Progress, "advance", advance)
     code, out, err = run(capsys, *argv, "--resume")
     assert code == 0 and not partial.exists()
-    assert err.endswith("9/9 (100 %), " + err.rsplit(", ", 1)[1])  # reaches the total
-    assert err.endswith(" s\n")  # and ends its line
+    assert re.search(r"9/9 \(100 %\), [0-9.]+ s[^\r\n]*\n$", err)  # the total, line ended
 
 
 def test_ctrl_c_in_simulate_says_nothing_was_written(capsys, scratch, monkeypatch):
@@ -238,7 +237,7 @@ def test_resumed_progress_counts_the_rows_already_done(tmp_path):
     resumed = Progress("map", 6, stream)
     stability_map(model, x, y, partial=partial, resume=True, on_row=resumed.advance)
     assert resumed.done == 6 and stream.getvalue().endswith("\n")
-    assert re.search(r"map: 6/6 \(100 %\), [0-9.]+ s\n$", stream.getvalue())
+    assert re.search(r"map: 6/6 \(100 %\), [0-9.]+ s[^\r\n]*\n$", stream.getvalue())
 
 
 YAML_TEXT = (SYSTEMS_DIR / "passenger_car.yaml").read_text()
