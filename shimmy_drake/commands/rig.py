@@ -150,7 +150,7 @@ def step_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def step_run(args: argparse.Namespace) -> int:
-    from shimmy_drake.parameters import load_system
+    from shimmy_drake.parameters import System, load_system
 
     system = require_kind(args, load_system(args.system, args.overrides), System,
                           "a tyre on the rig (e.g. passenger_car_tyre)")
@@ -172,7 +172,7 @@ def bode_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def bode_run(args: argparse.Namespace) -> int:
-    from shimmy_drake.parameters import load_system
+    from shimmy_drake.parameters import System, load_system
 
     system = require_kind(args, load_system(args.system, args.overrides), System,
                           "a tyre on the rig (e.g. passenger_car_tyre)")
