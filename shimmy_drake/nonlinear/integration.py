@@ -66,7 +66,7 @@ def integrate(setup: Setup, initial_state: Sequence[float], *, duration: float,
     forces = np.empty((3, samples))
     state = context.get_continuous_state_vector()
     for k, t in enumerate(times):
-        simulator.AdvanceTo(t)
+        _advance(simulator, t, accuracy)
         history[:, k] = state.CopyToVector()
         forces[:, k] = setup.rim_force(context)
         if not np.all(np.isfinite(history[:, k])) or abs(history[steering, k]) > \
@@ -78,3 +78,17 @@ def integrate(setup: Setup, initial_state: Sequence[float], *, duration: float,
                 "shorten --duration or reduce --initial")
     evaluations = simulator.get_integrator().get_num_derivative_evaluations()
     return Run(times, history, forces, evaluations)
+
+
+def _advance(simulator: Simulator, time: float, accuracy: float) -> None:
+    """``AdvanceTo(time)``; Drake's failure of the integration (a step size below the
+    minimum, a NaN force) is one line naming what to change."""
+    try:
+        simulator.AdvanceTo(time)
+    except RuntimeError as error:
+        reason = str(error).split(". ")[0].strip().rstrip(".")
+        raise ShimmyError(
+            f"simulation failed at t = {simulator.get_context().get_time():.4g} s with "
+            f"--accuracy {accuracy:g}: Drake: {reason}; change --accuracy (1e-6 works for "
+            "the built-in systems) or --integrator, or reduce the --initial and --set "
+            "values") from error

@@ -83,6 +83,10 @@ def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float
     if unknown:
         raise ShimmyError(f"--initial {', '.join(unknown)}: not a state; the states are "
                           f"{', '.join(model.state_names)}")
+    if abs(initial.get("psi_a", 0.0)) > MAX_STEERING_ANGLE:
+        raise ShimmyError(f"--initial psi_a={initial['psi_a']:g}: beyond the "
+                          f"{MAX_STEERING_ANGLE} rad limit of the small-angle models "
+                          "(thesis sec. 4.2); give a smaller steering angle")
     system = model.system if system is None else system
     if path == "compiled":
         setup = compiled_model(model, system, pulse is not None).setup(system, pulse)
