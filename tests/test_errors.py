@@ -202,12 +202,12 @@ def test_ctrl_c_in_map_keeps_the_partial_file_and_names_the_resume_command(
 
 
 def test_ctrl_c_in_simulate_says_nothing_was_written(capsys, scratch, monkeypatch):
-    from shimmy_drake.nonlinear import simulation
+    from shimmy_drake.nonlinear import integration
 
     def interrupt(*args):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(simulation, "_advance", interrupt)
+    monkeypatch.setattr(integration, "_advance", interrupt)
     code, _, err = run(capsys, *SIMULATE, "--initial", "psi_a=0.01", "--out", "OUT")
     assert code == 130
     assert err == "shimmy-drake: interrupted (Ctrl-C); no file written\n"
