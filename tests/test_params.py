@@ -45,12 +45,16 @@ def test_derived_quantities_follow_the_thesis(capsys):
     tyre, belt, patch = system.tyre, system.tyre.belt, system.tyre.contact_patch
     assert derived["m_w"] == pytest.approx(232.0 + 47.0)  # table 5.2 m_r + table 5.1 m_b
     c_psi = 1.0 / (1.0 / belt.yaw_stiffness + 1.0 / patch.yaw_stiffness)  # eq. 2.41
-    assert derived["C_cFalpha"] == pytest.approx(  # eq. 2.42
-        tyre.cornering_stiffness / (1.0 - tyre.cornering_stiffness * tyre.pneumatic_trail / c_psi))
+    C_cF = tyre.cornering_stiffness / (1.0 - tyre.cornering_stiffness * tyre.pneumatic_trail
+                                       / c_psi)  # eq. 2.42
+    assert derived["C_cFalpha"] == pytest.approx(C_cF)
     c_y = 1.0 / (1.0 / belt.lateral_stiffness + 1.0 / patch.lateral_stiffness
                  + tyre.loaded_radius**2 / belt.camber_stiffness)  # eq. 2.44
+    # Eq. 2.43 as the thesis used it: sigma = sigma_c C_Falpha / C_cFalpha + C_Falpha / c_y.
     assert derived["sigma"] == pytest.approx(tyre.half_contact_length
-                                             + tyre.cornering_stiffness / c_y)  # eq. 2.43
+                                             * tyre.cornering_stiffness / C_cF
+                                             + tyre.cornering_stiffness / c_y)
+    assert derived["sigma"] == pytest.approx(0.4053, abs=5e-5)  # issue 14: truck, 0.4053 m
     model = build_front_axle(system, "straight_tangent")  # the steered body: rim + belt
     plant = model.axle.plant
     mass = plant.CalcMassMatrix(model.context_of(plant, model.create_context()))

@@ -162,8 +162,10 @@ monte_carlo:
 
 
 def test_sensitivity_cli_json_and_an_inert_parameter(tmp_path, capsys):
-    """Kingpin friction does not enter the linearized axle: its Sobol indices vanish, and
-    the caster, the only other random key, carries the variance (S_T ~ 1)."""
+    """The turn slip stiffness C_cFphi belongs to the rigid ring alone and does not enter the
+    straight tangent axle: its Sobol indices vanish, and the caster, the only other random
+    key, carries the variance (S_T ~ 1). (Kingpin friction would not do: its smoothed
+    Coulomb law linearizes to a damping M_f / w.)"""
     path = study_file(tmp_path, "sobol", f"""
 system: passenger_car
 tyre: straight_tangent
@@ -174,13 +176,13 @@ sensitivity:
   seed: 2
   parameters:
     axle.caster_deg: {{distribution: uniform, low: -9.0, high: -3.0}}
-    axle.kingpin_friction: {{distribution: uniform, low: 0.0, high: 10.0}}
+    tyre.turn_slip_force_stiffness: {{distribution: uniform, low: 1000.0, high: 5000.0}}
 """)
     assert main(["study", str(path), "--workers", "1", "--json", "--out",
                  str(tmp_path / "out")]) == 0
     document = json.loads(capsys.readouterr().out)
     jsonschema.validate(document, SCHEMA)
-    assert document["keys"] == ["axle.caster_deg", "axle.kingpin_friction"]
+    assert document["keys"] == ["axle.caster_deg", "tyre.turn_slip_force_stiffness"]
     (caster, friction), = document["total_order"]
     assert friction == 0.0 and document["first_order"][0][1] == 0.0
     assert abs(caster - 1.0) <= max(0.05, document["ci95_total"][0][0])
