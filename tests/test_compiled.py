@@ -161,7 +161,7 @@ def test_linear_path_refuses_a_nonlinear_model(capsys, tmp_path):
         simulate(model, duration=0.1, initial={}, path="linear")
     code, _, err = run(capsys, "simulate", "--system", "passenger_car", "--tyre",
                        "straight_tangent", "--linear", "--set", "axle.free_play=0.01",
-                       "--out", str(tmp_path))
+                       "--initial", "psi_a=0.01", "--out", str(tmp_path))
     assert code == 2 and "axle.free_play = 0.01" in err and "Traceback" not in err
 
 
