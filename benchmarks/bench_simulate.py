@@ -8,11 +8,13 @@ samples, RK3 (``runge_kutta3``) at accuracy 1e-6:
 
 - paths: ``python``, the reference Diagram (MultibodyPlant with its springs, rim adapters,
   tyre LeafSystem, steering moments, all Python but the plant); ``compiled``, the compiled
-  diagram of :mod:`shimmy_drake.nonlinear.compiled` (C++ systems only); ``linear``, the
-  ``LinearSystem`` of the linearization (``simulate --linear``).
-- per evaluation: the Simulator's run divided by its derivative evaluations (the
-  integrator's own work included); ``Simulator``: that run alone; ``simulate()``: the call a
-  user makes, with the fit of the oscillation and the linear modes beside it.
+  diagram of :mod:`shimmy_drake.nonlinear.compiled` (one ``SymbolicVectorSystem``, its
+  parameters compiled in); ``linear``, the ``LinearSystem`` of the linearization
+  (``simulate --linear``).
+- per evaluation: a run sampled at its end only (no Python between steps) divided by its
+  derivative evaluations (the integrator's own work included); ``Simulator``: the run with
+  1001 samples (each a return to Python); ``simulate()``: the call a user makes, with the
+  fit of the oscillation and the linear modes beside it.
 - error: the largest deviation over samples and states from exp(A t) x0 (A: the state
   matrix, equal to the thesis's closed form to 1e-12, tests/test_*_axle.py).
 - solve_ivp: ``RK23`` on dx/dt = A x with a prebuilt matrix, the cheapest faithful
@@ -39,7 +41,7 @@ from scipy.integrate import solve_ivp
 from timing import best_each
 
 from shimmy_drake import build_front_axle, load_system, state_matrix, with_values
-from shimmy_drake.nonlinear.compiled import build_compiled, compiled_model
+from shimmy_drake.nonlinear.compiled import compiled_model
 from shimmy_drake.nonlinear.integration import integrate
 from shimmy_drake.nonlinear.linear_model import linear_setup
 from shimmy_drake.nonlinear.simulation import reference_setup, simulate
@@ -60,7 +62,7 @@ def solve(fun, x0: np.ndarray, times: np.ndarray, rtol: float) -> np.ndarray:
 def setups(model, system) -> dict:
     """The simulation paths of ``model`` (the linear one for a linear model only)."""
     paths = {"python": reference_setup(model, system),
-             "compiled": compiled_model(model, system).setup(system)}
+             "compiled": compiled_model(model, system).setup()}
     if system.tyre.slip_law == "linear":
         paths["linear"] = linear_setup(model, system)
     return paths
@@ -72,28 +74,30 @@ def compare(model, system, x0, times, exact, fun, repeat: int) -> None:
     initial = {"psi_a": x0[steering]}
     paths = setups(model, system)
 
-    def runner(setup):
-        return lambda: integrate(setup, x0, duration=times[-1], samples=times.size,
+    def runner(setup, samples=times.size):
+        return lambda: integrate(setup, x0, duration=times[-1], samples=samples,
                                  steering=steering, accuracy=ACCURACY)
 
-    errors, evaluations = {}, {}
+    errors, evaluations, unsampled = {}, {}, {}
     for name, setup in paths.items():
         run = runner(setup)()
         errors[name] = np.max(np.abs(run.states - exact))
         evaluations[name] = run.derivative_evaluations
+        unsampled[name] = runner(setup, 2)().derivative_evaluations
     equal = {name: next((r for r in RTOLS
                          if np.max(np.abs(solve(fun, x0, times, r) - exact)) <= error),
                         RTOLS[-1]) for name, error in errors.items()}
     functions = [runner(setup) for setup in paths.values()]
+    functions += [runner(setup, 2) for setup in paths.values()]
     functions += [lambda p=name: simulate(model, duration=times[-1], initial=initial,
                                           system=system, path=p) for name in paths]
     functions += [lambda r=rtol: solve(fun, x0, times, r) for rtol in equal.values()]
     timed = best_each(functions, repeat)
     n = len(paths)
     for k, name in enumerate(paths):
-        run_time, call_time, ivp_time = timed[k], timed[n + k], timed[2 * n + k]
+        run_time, pure_time, call_time, ivp_time = (timed[j * n + k] for j in range(4))
         print(f"{system.name[:14]:14s} {model.tyre_name:16s} {name:8s} "
-              f"{run_time / evaluations[name] * 1e6:9.2f} {evaluations[name]:6d} "
+              f"{pure_time / unsampled[name] * 1e6:9.2f} {evaluations[name]:6d} "
               f"{run_time:9.3f} {call_time:10.3f} {errors[name]:9.1e} {equal[name]:8.1e} "
               f"{ivp_time:9.3f} {run_time / ivp_time:7.2f}")
 
@@ -121,20 +125,23 @@ def main() -> None:
     compiled = compiled_model(model, system)
     x0 = np.zeros(len(model.state_names))
     x0[model.state_names.index("psi_a")] = 0.02
-    reference = integrate(compiled.setup(system), x0, duration=args.duration,
+    reference = integrate(compiled.setup(), x0, duration=args.duration,
                           samples=times.size, steering=model.state_names.index("psi_a"),
                           integrator="runge_kutta5", accuracy=1e-12).states
-    context = compiled.create_context(system)
+    context = compiled.create_context()
 
     def derivatives(t, x):
         context.SetContinuousState(x)
         return compiled.diagram.EvalTimeDerivatives(context).CopyToVector()
 
     compare(model, system, x0, times, reference, derivatives, args.repeat)
-    start = time.perf_counter()
-    rebuilt = build_compiled(model, with_values(system, {"axle.caster_deg": 4.0}))
-    print(f"rebuild of the compiled diagram for another geometry: "
-          f"{time.perf_counter() - start:.3f} s ({rebuilt.build_seconds:.3f} s in the build)")
+    for change in ({"speed": 17.0}, {"axle.caster_deg": 4.0}):
+        start = time.perf_counter()
+        compiled_model(model, with_values(system, change))
+        key, value = next(iter(change.items()))
+        print(f"build of the compiled diagram for {key} = {value:g} (parameters compiled in"
+              f"{'' if key == 'speed' else '; another geometry'}): "
+              f"{time.perf_counter() - start:.3f} s")
 
 
 if __name__ == "__main__":

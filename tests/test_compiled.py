@@ -17,6 +17,7 @@ from shimmy_drake.diagrams import build_front_axle
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.nonlinear.compiled import compiled_model
 from shimmy_drake.nonlinear.simulation import SteeringPulse, simulate
+from shimmy_drake.nonlinear.vector_field import axle_vector_field
 from shimmy_drake.parameters import load_system, with_values
 
 # Kingpin friction M_f [N m] with its smoothing width w [rad/s], and free play delta [rad]
@@ -63,32 +64,31 @@ def test_derivatives_equal_the_python_diagram(name, tyre, law):
     for state in _random_states(model, 6):
         context.SetContinuousState(state)
         expected = model.diagram.EvalTimeDerivatives(context).CopyToVector()
-        got = compiled.derivatives(state, model.system)
+        got = compiled.derivatives(state)
         assert np.all(np.isfinite(expected))
         np.testing.assert_allclose(got, expected, rtol=1e-10,
                                    atol=1e-10 * np.max(np.abs(expected)))
 
 
-def test_a_speed_or_stiffness_change_reuses_the_build():
+def test_each_parameter_set_is_its_own_build_and_equally_exact():
+    """The parameters are compiled in: a change of speed, stiffness, free play, a mass or
+    the caster builds anew (cached: the same values give the same build), and each build's
+    derivatives are the Python diagram's."""
     model = _model("passenger_car", "straight_tangent", FIALA)
     first = compiled_model(model)
+    assert compiled_model(model, with_values(model.system, {})) is first
+    state = _random_states(model, 1)[0]
     changed = with_values(model.system, {"speed": 31.0, "axle.yaw_stiffness": 5e3,
                                          "axle.free_play": 0.02, "rim.mass": 30.0})
-    assert compiled_model(model, changed) is first
-    context = model.create_context(changed)
-    state = _random_states(model, 1)[0]
-    context.SetContinuousState(state)
-    expected = model.diagram.EvalTimeDerivatives(context).CopyToVector()
-    np.testing.assert_allclose(first.derivatives(state, changed), expected, rtol=1e-10,
-                               atol=1e-10 * np.max(np.abs(expected)))
-    # The caster is compiled into the kinematics: another build, equally exact.
     caster = with_values(changed, {"axle.caster_deg": 7.0})
-    assert compiled_model(model, caster) is not first
-    context = model.create_context(caster)
-    context.SetContinuousState(state)
-    expected = model.diagram.EvalTimeDerivatives(context).CopyToVector()
-    np.testing.assert_allclose(compiled_model(model, caster).derivatives(state, caster),
-                               expected, rtol=1e-10, atol=1e-10 * np.max(np.abs(expected)))
+    for system in (changed, caster):
+        build = compiled_model(model, system)
+        assert build is not first and build.system is system
+        context = model.create_context(system)
+        context.SetContinuousState(state)
+        expected = model.diagram.EvalTimeDerivatives(context).CopyToVector()
+        np.testing.assert_allclose(build.derivatives(state), expected, rtol=1e-10,
+                                   atol=1e-10 * np.max(np.abs(expected)))
 
 
 def test_transient_agrees_with_the_reference_path():
@@ -114,7 +114,7 @@ def test_transient_agrees_with_the_reference_path():
 def test_linearization_equals_the_python_one(name, tyre, settings):
     model = build_front_axle(with_values(load_system(name), settings), tyre)
     compiled = compiled_model(model)
-    linear = Linearize(compiled.diagram, compiled.create_context(model.system),
+    linear = Linearize(compiled.diagram, compiled.create_context(),
                        input_port_index=InputPortSelection.kNoInput,
                        output_port_index=OutputPortSelection.kNoOutput)
     expected = state_matrix(model)
@@ -179,3 +179,39 @@ def test_simulate_paths_from_the_command_line(capsys):
         assert documents[flag].keys() == documents["--python"].keys()
         np.testing.assert_allclose(documents[flag]["states"]["psi_a"], reference,
                                    atol=1e-6 * np.max(np.abs(reference)))
+
+
+@pytest.mark.parametrize(("name", "tyre", "law"), CASES,
+                         ids=[f"{n}-{t}-{law.get('tyre.slip_law', 'linear')}"
+                              for n, t, law in CASES])
+def test_the_symbolic_field_equals_the_python_diagram(name, tyre, law):
+    """The continuation's compiled field (plant dynamics in Expression, its symbolic
+    Jacobian) against the Python diagram's derivatives and AutoDiff Jacobian."""
+    model = _model(name, tyre, law)
+    fast = axle_vector_field(model, "speed")
+    reference = axle_vector_field(model, "speed", compiled=False)
+    assert fast.compiled is not None and reference.compiled is None
+    speed = 0.8 * model.system.speed
+    for state in _random_states(model, 4):
+        f, jacobian = reference.jacobian(state, speed)
+        np.testing.assert_allclose(fast.f(state, speed), f, rtol=1e-10,
+                                   atol=1e-10 * np.max(np.abs(f)))
+        got_f, got_jacobian = fast.flow_jacobian(state, speed)
+        np.testing.assert_allclose(got_f, f, rtol=1e-10, atol=1e-10 * np.max(np.abs(f)))
+        np.testing.assert_allclose(got_jacobian, jacobian, rtol=1e-9,
+                                   atol=1e-10 * np.max(np.abs(jacobian)))
+
+
+def test_the_symbolic_field_rebuilds_for_a_mass():
+    """A continuation in a mass (compiled into the field's expressions) builds a field per
+    value: its f follows the Python diagram's at each."""
+    model = _model("passenger_car", "straight_tangent", FIALA)
+    fast = axle_vector_field(model, "rim.mass")
+    reference = axle_vector_field(model, "rim.mass", compiled=False)
+    state = _random_states(model, 1)[0]
+    values = [fast.f(state, mass) for mass in (20.0, 35.0)]
+    assert np.max(np.abs(values[0] - values[1])) > 1e-3 * np.max(np.abs(values[0]))
+    for mass, value in zip((20.0, 35.0), values, strict=True):
+        expected = reference.f(state, mass)
+        np.testing.assert_allclose(value, expected, rtol=1e-10,
+                                   atol=1e-10 * np.max(np.abs(expected)))

@@ -1,53 +1,53 @@
 """The compiled simulation path: the same front axle (or castered wheel) as
-:func:`~shimmy_drake.diagrams.build_front_axle`, with only Drake's C++ systems on the hot
-path (issue 19).
+:func:`~shimmy_drake.diagrams.build_front_axle`, its whole right-hand side one Drake
+``SymbolicVectorSystem`` (C++ only on the hot path, issue 19), for simulation and for the
+continuation's vector field.
 
-The diagram::
+The system (:func:`right_hand_side`): state x = [q; v; x_t] in the model's order (plant,
+then tyre), dynamics::
 
-    MultibodyPlant (double; bodies and joints only) --state [q; v]--> SymbolicVectorSystem
-        state: the tyre model's states; input [q; v]; Context parameters:
-        the tyre's (speed included), stiffness c and damping k per joint, SteeringMoments'
-        output [tau; F]: tau = J(q)^T F + springs, dampers, kingpin moments; F the rim force
-    --tau--> the plant's applied_generalized_force input;  F --> exported ``rim_force``
+    dq/dt = v,   dv/dt = M(q)^-1 (tau - C(q, v) v),   dx_t/dt = the tyre's,
 
-Why this design (measured in one process on this machine, ratios to the Python diagram):
+M and C v the plant's own ``CalcMassMatrix`` and ``CalcBiasTerm`` in ``Expression``
+(expanded: a few trigonometric terms per entry for these 1- and 2-joint plants), solved in
+closed form; tau = J(q)^T F - c q - k v + the steering moments, from the existing systems'
+``Expression`` conversions: the plant's kinematics (body pose and velocity in q, v), the rim
+motion sensor, the tyre model (``ToSymbolic``), the rim force applier (J^T F, J the
+plant's Jacobian) and :func:`~shimmy_drake.adapters.steering_moment`. Output: the rim force
+[F_y, M_x, M_z]. The rigid-body dynamics are exact at every angle: the derivatives equal the
+Python diagram's to rounding at any state (tests/test_compiled.py), not only in a
+small-angle range as a Lur'e form (LinearSystem + slip law) would.
 
-- The plant stays a ``MultibodyPlant`` in double, so the rigid-body dynamics are Drake's,
-  exact at every angle; its derivatives equal the Python diagram's to rounding at any state,
-  not only in a small-angle range as a Lur'e form (LinearSystem + slip law) would.
-- The plant's own springs and joint dampers cost two thirds of its evaluation (a
-  ``LinearBushingRollPitchYaw``, a ``RevoluteSpring``, joint damping: 41 against 14 us per
-  evaluation under load), so the compiled plant has none and the symbolic system applies
-  -c q - k v, as the force elements do (a prismatic bushing's force is -c_ay y_a).
-- The symbolic system is made from the existing systems' ``Expression`` conversions: the
-  plant's kinematics (``ToSymbolic``: body pose and velocity in q, v), the rim motion sensor,
-  the tyre model (``ToSymbolic``), the rim force applier, and :func:`steering_moment`; the
-  generalized force is J^T of the applier's spatial force, J the plant's Jacobian. One
-  system, not a chain: Drake's stateless ``SymbolicVectorSystem`` cannot sit in a continuous
-  diagram (its time derivatives assert a non-empty state), and the framework's cost per
-  system exceeds the cost of the repeated subexpressions.
-- The whole right-hand side as one ``SymbolicVectorSystem`` (mass matrix and bias term in
-  ``Expression``, solved in closed form) evaluates slower than the double plant (2 x).
-
-Parameters: the tyre's, the joint springs and dampers, kingpin friction, free play and the
-pulse are the symbolic system's Context parameters; masses and inertias the plant's. The
-geometry of the kinematics (the plant's frame poses: caster, steering axis offset, trail)
-is compiled into the expressions, and a system with other geometry gets its own build
-(cached per model; about 30 ms, printed by ``benchmarks/bench_simulate.py``).
+Why the parameters are compiled in: a ``SymbolicVectorSystem`` writes every variable of
+its Context into its environment at every evaluation, about 0.6 us per parameter on this
+machine against 40-50 ns per expression node, so the model's 25-35 parameters cost more
+than its expressions. A build therefore substitutes the values of one parameter set
+(:func:`compiled_model`, cached per model: building costs about 20 ms for the straight
+tangent, printed by ``benchmarks/bench_simulate.py``); a field for continuation keeps as
+Context parameters only those its parameter moves (:class:`CompiledDerivatives`), and adds
+the Jacobian df/dx (Drake's symbolic derivative) as the output.
 """
 
 import dataclasses
 import time
 import weakref
+from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple
 
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.math import RigidTransform_
-from pydrake.multibody.tree import FixedOffsetFrame_, FrameIndex, JacobianWrtVariable
-from pydrake.symbolic import Expression, MakeVectorVariable, Variable
+from pydrake.multibody.tree import (
+    BodyIndex,
+    FixedOffsetFrame_,
+    FrameIndex,
+    JacobianWrtVariable,
+    SpatialInertia_,
+    UnitInertia_,
+)
+from pydrake.symbolic import Expression, Jacobian, MakeVectorVariable, Variable
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
-from pydrake.systems.primitives import Demultiplexer, SymbolicVectorSystem
+from pydrake.systems.primitives import SymbolicVectorSystem
 
 from shimmy_drake.adapters import (
     RimForceApplier_,
@@ -55,12 +55,13 @@ from shimmy_drake.adapters import (
     SteeringMoments,
     steering_moment,
 )
-from shimmy_drake.diagrams import FrontAxleModel, add_plant
+from shimmy_drake.diagrams import FrontAxleModel
 from shimmy_drake.nonlinear.integration import Run, Setup, integrate
 
-# Builds kept per model: one per structure (a map over caster makes one each).
+# Builds kept per model (a map over caster or speed makes one each).
 _MAX_BUILDS = 8
-_BUILDS: dict[int, dict["Structure", "CompiledModel"]] = {}
+_BUILDS: dict[int, dict[tuple, "CompiledModel"]] = {}  # per model: parameter sets
+_EXPRESSIONS: dict[int, dict[tuple, "RightHandSide"]] = {}  # per model: geometries
 
 
 class Structure(NamedTuple):
@@ -95,118 +96,177 @@ def _fixed_frames(plant) -> list:
 
 @dataclasses.dataclass
 class CompiledModel:
-    """The compiled diagram of a model for one geometry, and the handles to set it up.
+    """The compiled diagram of a model for one parameter set ``system`` (and ``pulse``).
 
     ``state_names`` are the model's: the compiled diagram has the same state, in order.
     """
 
     diagram: Diagram
-    plant: Any  # the plant handle (FrontAxle or CasteredWheel) without force elements
-    forces: SymbolicVectorSystem
-    tyre: Any  # the model's tyre system: parameter values and ``rigid_wheel``
+    system: Any
+    pulse: Any
     state_names: tuple[str, ...]
-    structure: Structure
     build_seconds: float  # [s] wall time of the build
 
-    def parameter_values(self, system, pulse=None) -> list[float]:
-        """The symbolic system's parameters: the tyre's, stiffness and damping per joint,
-        and :class:`~shimmy_drake.adapters.SteeringMoments`' (moment, start, stop, M_f, w,
-        delta, c_apsi)."""
-        stiffness, damping = self.plant.joint_springs(system)
-        moments = dict.fromkeys(SteeringMoments.PARAMETERS, 0.0)
-        moments["kingpin_friction_width"] = 1.0
-        axle = getattr(system, "axle", None)
-        if axle is not None:
-            moments.update(kingpin_friction=axle.kingpin_friction, free_play=axle.free_play,
-                           yaw_stiffness=axle.yaw_stiffness)
-            if axle.kingpin_friction > 0.0:
-                moments["kingpin_friction_width"] = axle.kingpin_friction_width
-        if pulse is not None:
-            moments.update(moment=pulse.moment, start=pulse.start, stop=pulse.stop)
-        return [*self.tyre.parameter_values(system), *stiffness, *damping, *moments.values()]
+    def create_context(self) -> Context:
+        """A Context at zero state (the parameters are compiled in)."""
+        return self.diagram.CreateDefaultContext()
 
-    def set_parameters(self, context: Context, system, pulse=None) -> None:
-        """Write the parameters of ``system`` (and a steering ``pulse``) into ``context``;
-        ``system`` must have this build's :class:`Structure` (:func:`compiled_model` picks
-        the build)."""
-        if pulse is not None and not self.structure.pulse:
-            raise ValueError("a pulse needs a build with the pulse term: "
-                             "compiled_model(model, system, pulse=True)")
-        self.plant.configure(self.plant.plant.GetMyMutableContextFromRoot(context), system,
-                             self.tyre.rigid_wheel)
-        self.forces.GetMyMutableContextFromRoot(context).get_mutable_numeric_parameter(
-            0).SetFromVector(self.parameter_values(system, pulse))
-
-    def create_context(self, system, pulse=None) -> Context:
-        """A Context at zero state with the parameters of ``system``."""
-        context = self.diagram.CreateDefaultContext()
-        self.set_parameters(context, system, pulse)
-        return context
-
-    def setup(self, system, pulse=None) -> Setup:
+    def setup(self) -> Setup:
         """This diagram as a simulation path (:mod:`~shimmy_drake.nonlinear.integration`)."""
         port = self.diagram.GetOutputPort("rim_force")
-        return Setup(self.diagram, lambda context: self.set_parameters(context, system, pulse),
-                     port.Eval)
+        return Setup(self.diagram, lambda context: None, port.Eval)
 
-    def derivatives(self, state, system, time: float = 0.0, pulse=None) -> np.ndarray:
-        """The time derivatives of the state (in ``state_names`` order) for ``system``."""
-        context = self.create_context(system, pulse)
+    def derivatives(self, state, time: float = 0.0) -> np.ndarray:
+        """The time derivatives of the state (in ``state_names`` order) at ``time`` [s]."""
+        context = self.create_context()
         context.SetTime(time)
         context.SetContinuousState(np.asarray(state, dtype=float))
         return self.diagram.EvalTimeDerivatives(context).CopyToVector()
 
-    def simulate(self, system, initial_state, *, duration: float, samples: int = 1001,
-                 pulse=None, integrator: str = "runge_kutta3", accuracy: float = 1e-6) -> Run:
+    def simulate(self, initial_state, *, duration: float, samples: int = 1001,
+                 integrator: str = "runge_kutta3", accuracy: float = 1e-6) -> Run:
         """Integrate from ``initial_state`` (full state vector) with Drake's Simulator."""
-        return integrate(self.setup(system, pulse), initial_state, duration=duration,
-                         samples=samples, steering=self.state_names.index("psi_a"),
-                         integrator=integrator, accuracy=accuracy)
+        return integrate(self.setup(), initial_state, duration=duration, samples=samples,
+                         steering=self.state_names.index("psi_a"), integrator=integrator,
+                         accuracy=accuracy)
 
 
-def compiled_model(model: FrontAxleModel, system=None, pulse: bool = False) -> CompiledModel:
-    """The compiled diagram of ``model`` for the structure of ``system`` (default: the
-    model's; ``pulse``: with the steering pulse term), built once per model and structure.
-    """
+def compiled_model(model: FrontAxleModel, system=None, pulse=None) -> CompiledModel:
+    """The compiled diagram of ``model`` with the parameters of ``system`` (default: the
+    model's) and a steering ``pulse`` (a :class:`~shimmy_drake.nonlinear.integration.
+    SteeringPulse`, or None), built once per model and parameter set."""
     system = model.system if system is None else system
-    builds = _BUILDS.get(id(model))
-    if builds is None:
-        builds = _BUILDS[id(model)] = {}
-        weakref.finalize(model, _BUILDS.pop, id(model), None)
-    structure = structure_of(model, system, pulse)
-    if structure not in builds:
-        if len(builds) >= _MAX_BUILDS:
-            builds.pop(next(iter(builds)))
-        builds[structure] = build_compiled(model, system, pulse)
-    return builds[structure]
+    expressions = right_hand_side(model, system, pulse is not None)
+    values = tuple(parameter_values(model.axle, model.tyre, system, pulse))
+
+    def build() -> CompiledModel:
+        start = time.perf_counter()
+        diagram = _diagram(expressions, values)
+        return CompiledModel(diagram, system, pulse, model.state_names,
+                             time.perf_counter() - start + expressions.build_seconds)
+
+    return _cached(_BUILDS, model, (expressions.key, values), build)
 
 
-def build_compiled(model: FrontAxleModel, system, pulse: bool = False) -> CompiledModel:
-    """Build the compiled diagram of ``model`` with the structure of ``system``."""
-    start = time.perf_counter()
-    structure = structure_of(model, system, pulse)
+def _cached(caches: dict, model: FrontAxleModel, key: tuple, build: Callable) -> Any:
+    """``caches``' entry ``key`` for ``model`` (dropped with the model), built by ``build()``
+    when missing; at most ``_MAX_BUILDS`` entries per model, the oldest dropped first."""
+    cache = caches.get(id(model))
+    if cache is None:
+        cache = caches[id(model)] = {}
+        weakref.finalize(model, caches.pop, id(model), None)
+    if key not in cache:
+        while len(cache) >= _MAX_BUILDS:
+            cache.pop(next(iter(cache)))
+        cache[key] = build()
+    return cache[key]
+
+
+def _diagram(expressions: "RightHandSide", values: Sequence[float]) -> Diagram:
+    """One ``SymbolicVectorSystem`` with all parameters substituted, its rim force exported
+    as ``rim_force``."""
     builder = DiagramBuilder()
-    plant = add_plant(builder, system, model.tyre.rigid_wheel, force_elements=False)
-    forces = builder.AddNamedSystem("compiled_forces",
-                                    _symbolic_forces(model, system, structure))
-    nv = plant.plant.num_velocities()
-    split = builder.AddSystem(Demultiplexer([nv, 3]))
-    builder.Connect(plant.plant.get_state_output_port(), forces.get_input_port(0))
-    builder.Connect(forces.get_output_port(0), split.get_input_port(0))
-    builder.Connect(split.get_output_port(0),
-                    plant.plant.get_applied_generalized_force_input_port())
-    builder.ExportOutput(split.get_output_port(1), "rim_force")
+    system = builder.AddNamedSystem("compiled_model", expressions.system(values))
+    builder.ExportOutput(system.get_output_port(0), "rim_force")
     diagram = builder.Build()
-    diagram.set_name(f"compiled {model.diagram.get_name()}")
-    if diagram.num_continuous_states() != len(model.state_names):
-        raise AssertionError("the compiled state differs from the model's")
-    return CompiledModel(diagram, plant, forces, model.tyre, model.state_names, structure,
-                         time.perf_counter() - start)
+    diagram.set_name(f"compiled {expressions.name}")
+    return diagram
 
 
-def _symbolic_forces(model: FrontAxleModel, system,
-                     structure: Structure) -> SymbolicVectorSystem:
-    """The tyre, the rim kinematics and the generalized forces as one symbolic system."""
+@dataclasses.dataclass(frozen=True)
+class RightHandSide:
+    """The whole right-hand side of a model in ``Expression`` with symbolic parameters
+    (:func:`parameter_values`' order), for one :class:`Structure` and set of body inertias
+    (``key``)."""
+
+    key: tuple
+    name: str
+    time: Variable
+    state: np.ndarray
+    parameters: list
+    dynamics: list
+    rim_force: list
+    build_seconds: float  # [s]
+
+    def substituted(self, values: Sequence[float], free: Sequence[int] = ()):
+        """(dynamics, rim force) with the parameters not in ``free`` (indices) replaced by
+        ``values``, and the free parameters' variables."""
+        fixed = {v: Expression(x) for i, (v, x) in enumerate(zip(self.parameters, values,
+                                                                 strict=True))
+                 if i not in free}
+        dynamics = [e.Substitute(fixed) for e in self.dynamics]
+        return dynamics, [e.Substitute(fixed) for e in self.rim_force], \
+            [self.parameters[i] for i in free]
+
+    def system(self, values: Sequence[float]) -> SymbolicVectorSystem:
+        """The system with every parameter at ``values``; output the rim force."""
+        dynamics, rim_force, _ = self.substituted(values)
+        return SymbolicVectorSystem(time=self.time, state=self.state, dynamics=dynamics,
+                                    output=rim_force)
+
+
+def right_hand_side(model: FrontAxleModel, system, pulse: bool = False) -> RightHandSide:
+    """The :class:`RightHandSide` of ``model`` for the geometry, inertias and piecewise
+    terms of ``system`` (``pulse``: with the steering pulse term), cached per model."""
+    structure = structure_of(model, system, pulse)
+    key = (structure, _inertias(model, system))
+    return _cached(_EXPRESSIONS, model, key,
+                   lambda: _right_hand_side(model, system, structure, key))
+
+
+def _right_hand_side(model: FrontAxleModel, system, structure: Structure,
+                     key: tuple) -> RightHandSide:
+    start = time.perf_counter()
+    symbolic = _symbolic_plant(model, system)
+    plant, context, x = symbolic
+    forces = _force_expressions(model, system, structure, symbolic)
+    nq = plant.num_positions()
+    mass = np.vectorize(lambda e: e.Expand())(plant.CalcMassMatrix(context))
+    rhs = forces.tau + plant.CalcGravityGeneralizedForces(context) - np.array(
+        [e.Expand() for e in plant.CalcBiasTerm(context)])
+    dynamics = [*map(Expression, x[nq:]), *_solve(mass, rhs), *forces.tyre_dynamics]
+    return RightHandSide(key, model.diagram.get_name(), forces.time,
+                         np.concatenate([x, forces.tyre_state]), forces.parameters,
+                         [e if isinstance(e, Expression) else Expression(e) for e in dynamics],
+                         list(forces.rim_force), time.perf_counter() - start)
+
+
+def parameter_values(plant, tyre, system, pulse=None) -> list[float]:
+    """The symbolic system's parameters for ``system``: the tyre's, stiffness and damping
+    per joint, and :class:`~shimmy_drake.adapters.SteeringMoments`' (moment, start, stop,
+    M_f, w, delta, c_apsi); ``plant`` the plant handle, ``tyre`` the tyre system."""
+    stiffness, damping = plant.joint_springs(system)
+    moments = dict.fromkeys(SteeringMoments.PARAMETERS, 0.0)
+    moments["kingpin_friction_width"] = 1.0
+    axle = getattr(system, "axle", None)
+    if axle is not None:
+        moments.update(kingpin_friction=axle.kingpin_friction, free_play=axle.free_play,
+                       yaw_stiffness=axle.yaw_stiffness)
+        if axle.kingpin_friction > 0.0:
+            moments["kingpin_friction_width"] = axle.kingpin_friction_width
+    if pulse is not None:
+        moments.update(moment=pulse.moment, start=pulse.start, stop=pulse.stop)
+    return [*tyre.parameter_values(system), *stiffness, *damping, *moments.values()]
+
+
+class ForceExpressions(NamedTuple):
+    """The symbolic system's pieces: time, the plant's state x = [q; v] and the tyre's
+    state (variables), its parameters, the tyre's time derivatives, the generalized
+    force tau on the plant and the rim force [F_y, M_x, M_z]."""
+
+    time: Variable
+    plant_state: np.ndarray
+    tyre_state: np.ndarray
+    parameters: list
+    tyre_dynamics: np.ndarray
+    tau: np.ndarray
+    rim_force: np.ndarray
+
+
+def _symbolic_plant(model: FrontAxleModel, system):
+    """The plant converted to ``Expression`` with the frame poses (and, for
+    :func:`_plant_dynamics`, the body inertias) of ``system``, its Context at the
+    state variables x = [q; v], and x."""
     reference = model.axle.plant
     plant = reference.ToSymbolic()
     context = plant.CreateDefaultContext()
@@ -216,9 +276,27 @@ def _symbolic_forces(model: FrontAxleModel, system,
         pose = frame.GetPoseInParentFrame(double_context).GetAsMatrix34()
         plant.get_frame(frame.index()).SetPoseInParentFrame(context,
                                                             RigidTransform_[Expression](pose))
-    nq, nv = plant.num_positions(), plant.num_velocities()
-    x = MakeVectorVariable(nq + nv, "x")
+    for index in range(1, reference.num_bodies()):  # body 0 is the world
+        inertia = reference.get_body(BodyIndex(index)).CalcSpatialInertiaInBodyFrame(
+            double_context)
+        unit = inertia.get_unit_inertia()
+        plant.get_body(BodyIndex(index)).SetSpatialInertiaInBodyFrame(
+            context, SpatialInertia_[Expression](
+                Expression(inertia.get_mass()), inertia.get_com().astype(object),
+                UnitInertia_[Expression](*map(Expression, [*unit.get_moments(),
+                                                           *unit.get_products()])),
+                skip_validity_check=True))
+    x = MakeVectorVariable(plant.num_positions() + plant.num_velocities(), "x")
     plant.SetPositionsAndVelocities(context, x)
+    return plant, context, x
+
+
+def _force_expressions(model: FrontAxleModel, system, structure: Structure,
+                       symbolic_plant=None) -> ForceExpressions:
+    """The tyre, the rim kinematics and the generalized forces in ``Expression``, on
+    ``symbolic_plant`` (the result of :func:`_symbolic_plant`; default: a new one)."""
+    plant, context, x = symbolic_plant or _symbolic_plant(model, system)
+    nq = plant.num_positions()
     wheel = plant.get_body(model.axle.wheel.index())
     rim_motion = _output(RimMotionSensor_[Expression](int(wheel.index())), [
         AbstractValue.Make(plant.get_body_poses_output_port().Eval(context)),
@@ -238,7 +316,7 @@ def _symbolic_forces(model: FrontAxleModel, system,
     jacobian = plant.CalcJacobianSpatialVelocity(
         context, JacobianWrtVariable.kV, wheel.body_frame(), np.zeros(3),
         plant.world_frame(), plant.world_frame())
-    stiffness, damping = MakeVectorVariable(nq, "c"), MakeVectorVariable(nv, "k")
+    stiffness, damping = MakeVectorVariable(nq, "c"), MakeVectorVariable(len(x) - nq, "k")
     moments = MakeVectorVariable(len(SteeringMoments.PARAMETERS), "m")
     t = Variable("t")
     tau = jacobian.T @ applied.F_Bq_W.get_coeffs() - stiffness * x[:nq] - damping * x[nq:]
@@ -252,10 +330,33 @@ def _symbolic_forces(model: FrontAxleModel, system,
         values["moment"] = 0.0
     tau[steering] += steering_moment(Expression(t), Expression(x[steering]),
                                      Expression(x[nq + steering]), list(values.values()))
-    return SymbolicVectorSystem(
-        time=t, state=tyre_state, input=x,
-        parameter=[*tyre_parameters, *stiffness, *damping, *moments],
-        dynamics=dynamics, output=[*tau, *rim_force])
+    return ForceExpressions(t, x, tyre_state, [*tyre_parameters, *stiffness, *damping,
+                                               *moments], dynamics, tau, rim_force)
+
+
+def _solve(mass: np.ndarray, rhs: np.ndarray) -> list:
+    """M^-1 rhs in closed form for the plants here (1 or 2 degrees of freedom)."""
+    if len(rhs) == 1:
+        return [rhs[0] / mass[0, 0]]
+    if len(rhs) == 2:
+        det = mass[0, 0] * mass[1, 1] - mass[0, 1] * mass[1, 0]
+        return [(mass[1, 1] * rhs[0] - mass[0, 1] * rhs[1]) / det,
+                (mass[0, 0] * rhs[1] - mass[1, 0] * rhs[0]) / det]
+    raise NotImplementedError("a closed-form mass matrix inverse for 1 or 2 joints only")
+
+
+def _inertias(model: FrontAxleModel, system) -> tuple[float, ...]:
+    """Mass, centre of mass and unit inertia of every body of ``system``'s plant."""
+    plant = model.axle.plant
+    context = plant.CreateDefaultContext()
+    model.axle.configure(context, system, model.tyre.rigid_wheel)
+    values = []
+    for index in range(1, plant.num_bodies()):
+        inertia = plant.get_body(BodyIndex(index)).CalcSpatialInertiaInBodyFrame(context)
+        unit = inertia.get_unit_inertia()
+        values += [inertia.get_mass(), *inertia.get_com(), *unit.get_moments(),
+                   *unit.get_products()]
+    return tuple(float(v) for v in values)
 
 
 def _output(system, inputs: list) -> Any:
@@ -264,3 +365,71 @@ def _output(system, inputs: list) -> Any:
     for index, value in enumerate(inputs):
         system.get_input_port(index).FixValue(context, value)
     return system.get_output_port(0).Eval(context)
+
+
+
+
+class CompiledDerivatives:
+    """f(x, p) and df/dx of ``model`` for a parameter p that ``system_at(p)`` turns into a
+    system (a continuation's field, :func:`~shimmy_drake.nonlinear.vector_field.
+    axle_vector_field`): one ``SymbolicVectorSystem`` with dynamics f and output df/dx
+    (Drake's symbolic derivative, which takes an ``if_then_else``, the Fiala law's
+    sliding, branch by branch), its parameters compiled in but those p has moved, which stay
+    Context parameters; a step that moves another parameter, the geometry or an inertia
+    builds anew (cached)."""
+
+    def __init__(self, model: FrontAxleModel, system_at: Callable):
+        self._model, self._system_at = model, system_at
+        self._builds: dict[tuple, tuple] = {}
+        self._p: tuple | None = None
+        self._free: frozenset[int] = frozenset()
+        self._base: tuple | None = None  # the parameter values the builds started from
+        self._system: SymbolicVectorSystem | None = None
+        self._context: Context | None = None
+
+    def _at(self, p) -> None:
+        key = tuple(np.atleast_1d(np.asarray(p, float)).tolist())
+        if key == self._p:
+            return
+        system = self._system_at(key[0] if len(key) == 1 else key)
+        expressions = right_hand_side(self._model, system)
+        values = parameter_values(self._model.axle, self._model.tyre, system)
+        if self._base is None:
+            self._base = tuple(values)
+        self._free |= {i for i, (a, b) in enumerate(zip(values, self._base, strict=True))
+                       if a != b}
+        fixed = tuple(v for i, v in enumerate(self._base) if i not in self._free)
+        build = (expressions.key, self._free, fixed)
+        if build not in self._builds:
+            while len(self._builds) >= _MAX_BUILDS:
+                self._builds.pop(next(iter(self._builds)))
+            self._builds[build] = _field_system(expressions, self._base, sorted(self._free))
+        self._system, self._context = self._builds[build]
+        free = sorted(self._free)
+        if free:
+            self._context.get_mutable_numeric_parameter(0).SetFromVector(
+                [values[i] for i in free])
+        self._p = key
+
+    def __call__(self, x: np.ndarray, p) -> np.ndarray:
+        self._at(p)
+        self._context.SetContinuousState(x)
+        return self._system.EvalTimeDerivatives(self._context).CopyToVector()
+
+    def jacobian(self, x: np.ndarray, p) -> np.ndarray | None:
+        """df/dx at (x, p); None where the symbolic derivative is NaN (on a switch of the
+        slip law, or where an absolute value's argument is zero)."""
+        self._at(p)
+        self._context.SetContinuousState(x)
+        n = len(x)
+        value = self._system.get_output_port(0).Eval(self._context).reshape(n, n)
+        return value if np.all(np.isfinite(value)) else None
+
+
+def _field_system(expressions: RightHandSide, values: Sequence[float], free: Sequence[int]):
+    """The field's system (dynamics f, output df/dx) and a Context of it."""
+    dynamics, _, parameters = expressions.substituted(values, free)
+    jacobian = Jacobian(np.array(dynamics), expressions.state)
+    system = SymbolicVectorSystem(state=expressions.state, parameter=parameters,
+                                  dynamics=dynamics, output=list(jacobian.ravel()))
+    return system, system.CreateDefaultContext()

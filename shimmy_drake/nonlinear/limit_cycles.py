@@ -54,7 +54,7 @@ def limit_cycle(model: FrontAxleModel, speed: float, *, small: float = 0.01,
     for start in (small, large):
         state = np.zeros(len(names))
         state[steering] = start
-        run = compiled.simulate(system, state, duration=duration, accuracy=accuracy,
+        run = compiled.simulate(state, duration=duration, accuracy=accuracy,
                                 samples=int(200 * duration) + 1)
         late = run.time >= duration - window
         lateral = run.states[names.index("y_a")][late] if "y_a" in names else np.zeros(1)

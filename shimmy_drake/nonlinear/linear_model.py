@@ -42,7 +42,7 @@ def linear_setup(model: FrontAxleModel, system, pulse=None) -> Setup:
     as a piecewise-constant input) as a simulation path."""
     check_linear(system)
     compiled = compiled_model(model, system)
-    context = compiled.create_context(system)
+    context = compiled.create_context()
     rim_force = compiled.diagram.GetOutputPort("rim_force")
     linear = Linearize(compiled.diagram, context,
                        input_port_index=InputPortSelection.kNoInput,
@@ -50,8 +50,8 @@ def linear_setup(model: FrontAxleModel, system, pulse=None) -> Setup:
     A, C = np.array(linear.A()), np.array(linear.C())
     # The moment enters the generalized force additively: B is the derivative at the zero
     # state (an equilibrium) under a unit moment.
-    B = compiled_model(model, system, pulse=True).derivatives(
-        np.zeros(len(A)), system, pulse=SteeringPulse(1.0, 0.0, 1.0)).reshape(-1, 1)
+    B = compiled_model(model, system, SteeringPulse(1.0, 0.0, 1.0)).derivatives(
+        np.zeros(len(A))).reshape(-1, 1)
     builder = DiagramBuilder()
     plant = builder.AddNamedSystem("linear_model", LinearSystem(A, B, C, np.zeros((3, 1))))
     builder.Connect(builder.AddSystem(_moment_source(pulse)).get_output_port(0),

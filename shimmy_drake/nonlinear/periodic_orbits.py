@@ -10,6 +10,10 @@ difference quotients cost, and it is accurate to the integrator's tolerance inst
 the square root of it). Its eigenvalues are the Floquet multipliers; one of them is 1
 (the trivial multiplier along the orbit), and the cycle is stable when all others lie
 inside the unit circle.
+
+The variational equations take A from ``VectorField.flow_jacobian``: the AutoDiff
+Jacobian, or for a ``compiled`` field central differences of its f (2n evaluations at a
+sixth of the cost of one AutoDiff Jacobian, error about 1e-10 relative).
 """
 
 import dataclasses
@@ -55,11 +59,16 @@ class Cycle:
 
 def flow(field: VectorField, x0: np.ndarray, period: float, p: float) -> np.ndarray:
     """phi_T(x0; p)."""
+    return _solve(field, x0, period, p, ORBIT_RTOL, ORBIT_ATOL).y[:, -1]
+
+
+def _solve(field: VectorField, x0: np.ndarray, period: float, p: float, rtol: float,
+           atol: float, dense: bool = False):
     solution = solve_ivp(lambda t, x: field.f(x, p), (0.0, period), x0, method="DOP853",
-                         rtol=ORBIT_RTOL, atol=ORBIT_ATOL)
+                         rtol=rtol, atol=atol, dense_output=dense)
     if solution.status != 0:
         raise ArithmeticError(f"the flow failed at p = {p:g}: {solution.message}")
-    return solution.y[:, -1]
+    return solution
 
 
 def monodromy(field: VectorField, x0: np.ndarray, period: float, p: float):
@@ -68,7 +77,7 @@ def monodromy(field: VectorField, x0: np.ndarray, period: float, p: float):
     n = field.size
 
     def rhs(t, z):
-        f, A = field.jacobian(z[:n], p)
+        f, A = field.flow_jacobian(z[:n], p)
         return np.concatenate([f, (A @ z[n:].reshape(n, n)).ravel()])
 
     solution = solve_ivp(rhs, (0.0, period), np.concatenate([x0, np.eye(n).ravel()]),

@@ -89,7 +89,7 @@ def simulate(model: FrontAxleModel, *, duration: float, initial: dict[str, float
                           "(thesis sec. 4.2); give a smaller steering angle")
     system = model.system if system is None else system
     if path == "compiled":
-        setup = compiled_model(model, system, pulse is not None).setup(system, pulse)
+        setup = compiled_model(model, system, pulse).setup()
     elif path == "python":
         setup = reference_setup(model, system, pulse)
     elif path == "linear":
