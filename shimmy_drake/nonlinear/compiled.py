@@ -186,21 +186,22 @@ class RightHandSide:
     parameters: list
     dynamics: list
     rim_force: list
+    mass: np.ndarray  # M(q), (nv, nv)
+    forces: list  # tau - C(q, v) v, so that dv/dt = M^-1 forces
     build_seconds: float  # [s]
 
-    def substituted(self, values: Sequence[float], free: Sequence[int] = ()):
-        """(dynamics, rim force) with the parameters not in ``free`` (indices) replaced by
+    def substituted(self, values: Sequence[float], free: Sequence[int], *expressions):
+        """``expressions`` (lists) with the parameters not in ``free`` (indices) replaced by
         ``values``, and the free parameters' variables."""
         fixed = {v: Expression(x) for i, (v, x) in enumerate(zip(self.parameters, values,
                                                                  strict=True))
                  if i not in free}
-        dynamics = [e.Substitute(fixed) for e in self.dynamics]
-        return dynamics, [e.Substitute(fixed) for e in self.rim_force], \
+        return [[e.Substitute(fixed) for e in group] for group in expressions], \
             [self.parameters[i] for i in free]
 
     def system(self, values: Sequence[float]) -> SymbolicVectorSystem:
         """The system with every parameter at ``values``; output the rim force."""
-        dynamics, rim_force, _ = self.substituted(values)
+        (dynamics, rim_force), _ = self.substituted(values, (), self.dynamics, self.rim_force)
         return SymbolicVectorSystem(time=self.time, state=self.state, dynamics=dynamics,
                                     output=rim_force)
 
@@ -227,8 +228,12 @@ def _right_hand_side(model: FrontAxleModel, system, structure: Structure,
     dynamics = [*map(Expression, x[nq:]), *_solve(mass, rhs), *forces.tyre_dynamics]
     return RightHandSide(key, model.diagram.get_name(), forces.time,
                          np.concatenate([x, forces.tyre_state]), forces.parameters,
-                         [e if isinstance(e, Expression) else Expression(e) for e in dynamics],
-                         list(forces.rim_force), time.perf_counter() - start)
+                         _expressions(dynamics), _expressions(forces.rim_force), mass,
+                         _expressions(rhs), time.perf_counter() - start)
+
+
+def _expressions(values) -> list[Expression]:
+    return [e if isinstance(e, Expression) else Expression(e) for e in values]
 
 
 def parameter_values(plant, tyre, system, pulse=None) -> list[float]:
@@ -386,6 +391,7 @@ class CompiledDerivatives:
         self._base: tuple | None = None  # the parameter values the builds started from
         self._system: SymbolicVectorSystem | None = None
         self._context: Context | None = None
+        self._assemble: Callable | None = None
 
     def _at(self, p) -> None:
         key = tuple(np.atleast_1d(np.asarray(p, float)).tolist())
@@ -404,7 +410,7 @@ class CompiledDerivatives:
             while len(self._builds) >= _MAX_BUILDS:
                 self._builds.pop(next(iter(self._builds)))
             self._builds[build] = _field_system(expressions, self._base, sorted(self._free))
-        self._system, self._context = self._builds[build]
+        self._system, self._context, self._assemble = self._builds[build]
         free = sorted(self._free)
         if free:
             self._context.get_mutable_numeric_parameter(0).SetFromVector(
@@ -421,15 +427,46 @@ class CompiledDerivatives:
         slip law, or where an absolute value's argument is zero)."""
         self._at(p)
         self._context.SetContinuousState(x)
-        n = len(x)
-        value = self._system.get_output_port(0).Eval(self._context).reshape(n, n)
+        value = self._assemble(self._system.get_output_port(0).Eval(self._context))
         return value if np.all(np.isfinite(value)) else None
 
 
 def _field_system(expressions: RightHandSide, values: Sequence[float], free: Sequence[int]):
-    """The field's system (dynamics f, output df/dx) and a Context of it."""
-    dynamics, _, parameters = expressions.substituted(values, free)
-    jacobian = Jacobian(np.array(dynamics), expressions.state)
-    system = SymbolicVectorSystem(state=expressions.state, parameter=parameters,
-                                  dynamics=dynamics, output=list(jacobian.ravel()))
-    return system, system.CreateDefaultContext()
+    """The field's system: dynamics f, output the pieces of df/dx that depend on the state
+    or the free parameters; a Context of it; and the function from that output to df/dx.
+
+    The rows of dv/dt = M^-1 r are assembled in numpy as M^-1 (dr/dx - dM/dx_j a), a =
+    M^-1 r, from M, r and their derivatives, rather than differentiated through the closed
+    form of the inverse (whose quotient rule makes those rows 5-10x the size); the tyre's
+    rows are Drake's symbolic derivative, and constant entries are filled in once."""
+    state = expressions.state
+    n, nv = len(state), len(expressions.forces)
+    nq = nv  # dq/dt = v for these plants' prismatic and revolute joints
+    mass = list(expressions.mass.ravel())
+    (dynamics, forces, mass), parameters = expressions.substituted(
+        values, free, expressions.dynamics, expressions.forces, mass)
+    pieces = np.concatenate([
+        forces, mass, Jacobian(np.array(mass), state[:nq]).ravel(),
+        Jacobian(np.array(forces), state).ravel(),
+        Jacobian(np.array(dynamics[nq + nv:]), state).ravel()])
+    varying = [i for i, e in enumerate(pieces) if e.GetVariables().size() > 0]
+    constant = np.array([0.0 if i in varying else e.Evaluate() for i, e in enumerate(pieces)])
+    system = SymbolicVectorSystem(state=state, parameter=parameters, dynamics=dynamics,
+                                  output=list(pieces[varying]))
+    ends = np.cumsum([nv, nv * nv, nv * nv * nq, nv * n])
+
+    def assemble(output: np.ndarray) -> np.ndarray:
+        full = constant.copy()
+        full[varying] = output
+        r, M, dM, dr, tyre = np.split(full, ends)
+        M = M.reshape(nv, nv)
+        acceleration = np.linalg.solve(M, r)
+        dr = dr.reshape(nv, n)
+        dr[:, :nq] -= np.einsum("ijk,j->ik", dM.reshape(nv, nv, nq), acceleration)
+        jacobian = np.zeros((n, n))
+        jacobian[:nq, nq:nq + nv] = np.eye(nq, nv)  # dq/dt = v
+        jacobian[nq:nq + nv] = np.linalg.solve(M, dr)
+        jacobian[nq + nv:] = tyre.reshape(n - nq - nv, n)
+        return jacobian
+
+    return system, system.CreateDefaultContext(), assemble

@@ -26,7 +26,10 @@ from shimmy_drake.nonlinear.vector_field import VectorField
 # Tolerances of the orbit (relative, absolute in state units) and of the variational
 # equations, whose product only feeds Newton's matrix and the multipliers.
 ORBIT_RTOL, ORBIT_ATOL = 1e-10, 1e-13
-VARIATIONAL_RTOL, VARIATIONAL_ATOL = 1e-9, 1e-12
+# (1e-7: the trivial multiplier stays 1 to 1e-9 on the truck's rigid ring cycles, whose
+# belt and contact patch modes bound DOP853's step by stability, not by the tolerance:
+# 2753 evaluations a period at 1e-7, 5087 at 1e-9.)
+VARIATIONAL_RTOL, VARIATIONAL_ATOL = 1e-7, 1e-9
 # Samples of the orbit for the amplitudes (per period).
 _SAMPLES = 256
 
