@@ -26,10 +26,9 @@ from shimmy_drake.nonlinear.vector_field import VectorField
 # Tolerances of the orbit (relative, absolute in state units) and of the variational
 # equations, whose product only feeds Newton's matrix and the multipliers.
 ORBIT_RTOL, ORBIT_ATOL = 1e-10, 1e-13
-# (1e-7: the trivial multiplier stays 1 to 1e-9 on the truck's rigid ring cycles, whose
-# belt and contact patch modes bound DOP853's step by stability, not by the tolerance:
-# 2753 evaluations a period at 1e-7, 5087 at 1e-9.)
-VARIATIONAL_RTOL, VARIATIONAL_ATOL = 1e-7, 1e-9
+# (At 1e-7 the trivial multiplier of a truck cycle near its Hopf point, whose other
+# multiplier is 0.99998, is off by 9e-7, at 1e-9 by 2e-8.)
+VARIATIONAL_RTOL, VARIATIONAL_ATOL = 1e-9, 1e-12
 # Samples of the orbit for the amplitudes (per period).
 _SAMPLES = 256
 
