@@ -6,8 +6,10 @@ At each speed the axle is simulated twice, from a small and from a large steerin
 The peak |psi_a| over the last window of each run brackets the stable limit cycle's
 amplitude from below and from above when the cycle attracts both; where both runs decay the
 axle is stable and the amplitude is zero. The runs use the compiled diagram
-(:mod:`~shimmy_drake.nonlinear.compiled`): one build per model, the speed set in its
-Context, and no fit of the oscillation (which ``simulate`` adds).
+(:mod:`~shimmy_drake.nonlinear.compiled`, a build per speed) and no fit of the oscillation
+(which ``simulate`` adds), with Drake's fifth-order ``runge_kutta5``: on the truck at
+22 m/s from 0.3 rad over 12 s it takes 48 594 evaluations at accuracy 1e-5 for an error of
+1.6e-4 rad against a 1e-10 run, where ``runge_kutta3`` takes 200 550 for 2.0e-4.
 """
 
 import dataclasses
@@ -55,6 +57,7 @@ def limit_cycle(model: FrontAxleModel, speed: float, *, small: float = 0.01,
         state = np.zeros(len(names))
         state[steering] = start
         run = compiled.simulate(state, duration=duration, accuracy=accuracy,
+                                integrator="runge_kutta5",
                                 samples=int(200 * duration) + 1)
         late = run.time >= duration - window
         lateral = run.states[names.index("y_a")][late] if "y_a" in names else np.zeros(1)
