@@ -10,6 +10,7 @@ from shimmy_drake.analysis.modes import ModalAnalysis  # noqa: E402
 from shimmy_drake.analysis.tracking import ModeTracks  # noqa: E402
 from shimmy_drake.parameters import axis_label  # noqa: E402
 from shimmy_drake.plots.modes import suspension_window  # noqa: E402
+from shimmy_drake.plots.style import label_bode_column  # noqa: E402
 from shimmy_drake.tyres import tyre_label  # noqa: E402
 
 
@@ -117,13 +118,9 @@ def plot_frf(linear_models: list, frequency_hz: np.ndarray) -> plt.Figure:
                                      np.degrees(np.unwrap(np.angle(response[column]))),
                                      color=colour, label=label)
     for column, (name, unit) in enumerate(zip(first.inputs, first.input_units, strict=True)):
-        axes[0, column].set_title(f"steering angle per {name.replace('_', ' ')}")
         per = unit if " " not in unit else f"({unit})"
-        axes[0, column].set_ylabel(f"|psi_a / {name}| [rad/{per}]")
-        axes[1, column].set_ylabel("phase [deg]")
-        axes[1, column].set_xlabel("frequency [Hz]")
-        for row in range(2):
-            axes[row, column].grid(True, which="both", alpha=0.3)
+        label_bode_column(axes, column, f"steering angle per {name.replace('_', ' ')}",
+                          f"|psi_a / {name}| [rad/{per}]")
     axes[0, 0].legend(fontsize="small")
     figure.suptitle(f"{first.system}\n{tyre_label(first.tyre)} tyre: frequency response of "
                     "the steering angle")

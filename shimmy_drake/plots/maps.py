@@ -185,13 +185,9 @@ def plot_least_damped(m, system_name: str, tyre: str, design=None):
                  linewidths=3)
     if np.ptp(m.which):
         axis.plot([], [], color="black", linewidth=3, label="mode switch")
-    _mark_design(axis, design)
-    if axis.get_legend_handles_labels()[0]:
-        axis.legend(loc="upper left", fontsize="small")
-    axis.set_xlabel(axis_label(m.x_key))
-    axis.set_ylabel(axis_label(m.y_key))
-    axis.set_title(f"{system_name}\n{tyre_label(tyre)} tyre: frequency [Hz] of the least "
-                   f"damped suspension mode, V = {m.speed:g} m/s")
+    _finish_contours(axis, m, design, "upper left",
+            f"{system_name}\n{tyre_label(tyre)} tyre: frequency [Hz] of the least damped "
+            f"suspension mode, V = {m.speed:g} m/s")
     return figure
 
 
@@ -224,11 +220,17 @@ def plot_amplitude_ratio(m: StabilityMap, system_name: str, speed_index: int = 0
         axis.plot([], [], color="black", linewidth=2.5, label="|A_m+1 / A_m| = 1 (boundary)")
     if boundary is not None:
         axis.plot(*boundary, "k.", markersize=4, label=label or "other boundary")
+    _finish_contours(axis, m, design, "upper right",
+            f"{system_name}\n{tyre_label(m.tyre)} tyre: amplitude ratio of successive "
+            f"peaks{_at_speed(m, speed_index)}")
+    return figure
+
+
+def _finish_contours(axis, m, design, legend: str, title: str) -> None:
+    """The design point, the legend (if anything is labelled), the map's axis labels and
+    the title."""
     _mark_design(axis, design)
     if axis.get_legend_handles_labels()[0]:
-        axis.legend(loc="upper right", fontsize="small")
-    axis.set_xlabel(axis_label(m.x_key))
-    axis.set_ylabel(axis_label(m.y_key))
-    axis.set_title(f"{system_name}\n{tyre_label(m.tyre)} tyre: amplitude ratio of successive "
-                   f"peaks{_at_speed(m, speed_index)}")
-    return figure
+        axis.legend(loc=legend, fontsize="small")
+    _finish(axis, m)
+    axis.set_title(title)

@@ -8,7 +8,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from shimmy_drake.io.rig_inputs import INPUT_UNITS  # noqa: E402
-from shimmy_drake.plots.style import colours  # noqa: E402
+from shimmy_drake.plots.style import colours, label_bode_column  # noqa: E402
 from shimmy_drake.tyres import tyre_label  # noqa: E402
 
 _RIG_INPUT_TEXT = {"side_slip": "side slip", "yaw": "yaw", "turn_slip": "turn slip"}
@@ -69,12 +69,8 @@ def plot_bode(responses: list, system_name: str, exact=None, measured=None) -> p
         _plot_measured_bode(axes, measured, first)
     for column, key in enumerate(("Fy", "Mz", "Mx")):
         force_unit = "N" if key == "Fy" else "N m"
-        axes[0, column].set_title(_LOAD_LABELS[key].split(" [")[0])
-        axes[0, column].set_ylabel(f"|{key[0]}_{key[1]}| [{force_unit}/{unit}]")
-        axes[1, column].set_ylabel("phase [deg]")
-        axes[1, column].set_xlabel("frequency [Hz]")
-        for row in range(2):
-            axes[row, column].grid(True, which="both", alpha=0.3)
+        label_bode_column(axes, column, _LOAD_LABELS[key].split(" [")[0],
+                          f"|{key[0]}_{key[1]}| [{force_unit}/{unit}]")
     axes[0, 0].legend(fontsize="small")
     figure.suptitle(f"{system_name}: {_RIG_INPUT_TEXT[first.input]} input, "
                     f"V = {first.speed:.2f} m/s ({first.speed * 3.6:.0f} km/h)")
