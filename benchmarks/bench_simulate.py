@@ -28,8 +28,14 @@ samples, RK3 (``runge_kutta3``) at accuracy 1e-6:
   compiled diagram with RK5 at accuracy 1e-12, solve_ivp on the compiled diagram's
   derivatives (the cheapest right-hand side of the nonlinear model in Python).
 
+- limit cycle: one speed of examples/truck_limit_cycles.py (22 m/s, runs from 0.02 and
+  0.3 rad of ``--cycle-duration`` s each): ``limit_cycle()`` as it is (compiled diagram,
+  runge_kutta5) against the same two runs as at the issue's filing (the Python diagram,
+  runge_kutta3), both at accuracy 1e-5, with the bracket each finds.
+
 The issue's targets (issue 19): per evaluation <= 5 us for the straight tangent, <= 10 us
-for the rigid ring; compiled Simulator run <= 0.5 x solve_ivp at equal error.
+for the rigid ring; compiled Simulator run <= 0.5 x solve_ivp at equal error; the
+limit-cycle example >= 5x faster.
 """
 
 import argparse
@@ -43,6 +49,7 @@ from timing import best_each
 from shimmy_drake import build_front_axle, load_system, state_matrix, with_values
 from shimmy_drake.nonlinear.compiled import compiled_model
 from shimmy_drake.nonlinear.integration import integrate
+from shimmy_drake.nonlinear.limit_cycles import limit_cycle
 from shimmy_drake.nonlinear.linear_model import linear_setup
 from shimmy_drake.nonlinear.simulation import reference_setup, simulate
 
@@ -106,6 +113,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--duration", type=float, default=2.0)
     parser.add_argument("--repeat", type=int, default=3)
+    parser.add_argument("--cycle-duration", type=float, default=3.0)
     args = parser.parse_args()
     times = np.linspace(0.0, args.duration, 1001)
     print(f"{'system':14s} {'tyre':16s} {'path':8s} {'eval [us]':>9s} {'evals':>6s} "
@@ -135,6 +143,7 @@ def main() -> None:
         return compiled.diagram.EvalTimeDerivatives(context).CopyToVector()
 
     compare(model, system, x0, times, reference, derivatives, args.repeat)
+    limit_cycles(model, args.cycle_duration)
     for change in ({"speed": 17.0}, {"axle.caster_deg": 4.0}):
         start = time.perf_counter()
         compiled_model(model, with_values(system, change))
@@ -142,6 +151,33 @@ def main() -> None:
         print(f"build of the compiled diagram for {key} = {value:g} (parameters compiled in"
               f"{'' if key == 'speed' else '; another geometry'}): "
               f"{time.perf_counter() - start:.3f} s")
+
+
+def limit_cycles(model, duration: float) -> None:
+    """The limit-cycle row (see the module's docstring)."""
+    system = with_values(model.system, {"speed": 22.0})
+    steering = model.state_names.index("psi_a")
+
+    def before() -> list[float]:
+        peaks = []
+        for start in (0.02, 0.3):
+            x0 = np.zeros(len(model.state_names))
+            x0[steering] = start
+            run = integrate(reference_setup(model, system), x0, duration=duration,
+                            samples=int(200 * duration) + 1, steering=steering,
+                            accuracy=1e-5)
+            peaks.append(float(np.max(np.abs(run.states[steering][run.time >=
+                                                                  duration - 0.5]))))
+        return peaks
+
+    now, then = best_each([lambda: limit_cycle(model, 22.0, small=0.02, large=0.3,
+                                               duration=duration, accuracy=1e-5), before], 1)
+    cycle = limit_cycle(model, 22.0, small=0.02, large=0.3, duration=duration,
+                        accuracy=1e-5)
+    low, high = before()
+    print(f"limit cycle at 22 m/s, 2 runs of {duration:g} s: now {now:.2f} s (bracket "
+          f"{cycle.psi_from_below:.4f}-{cycle.psi_from_above:.4f} rad), at the issue's filing "
+          f"{then:.2f} s (bracket {low:.4f}-{high:.4f} rad): {then / now:.1f}x")
 
 
 if __name__ == "__main__":
