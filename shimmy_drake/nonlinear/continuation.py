@@ -45,10 +45,11 @@ class Special:
 
 @dataclasses.dataclass
 class Branch:
-    """A branch of cycles from a Hopf point; ``tangent``, ``ds`` and ``weights`` let an
-    interrupted continuation resume from its last cycle."""
+    """A branch of cycles from a Hopf point (or, with ``hopf`` None, from a converged cycle
+    beside the ``equilibrium``); ``tangent``, ``ds`` and ``weights`` let an interrupted
+    continuation resume from its last cycle."""
 
-    hopf: HopfPoint
+    hopf: HopfPoint | None
     bounds: tuple[float, float]
     weights: np.ndarray
     cycles: list[Cycle] = dataclasses.field(default_factory=list)
@@ -56,6 +57,12 @@ class Branch:
     tangent: np.ndarray | None = None
     ds: float = 0.0
     status: str = "running"  # or why it stopped
+    equilibrium: np.ndarray | None = None  # the branch's centre when it has no Hopf point
+
+    @property
+    def centre(self) -> np.ndarray:
+        """The equilibrium the cycles surround (the Hopf point's, unless given)."""
+        return self.hopf.state if self.equilibrium is None else self.equilibrium
 
     @property
     def folds(self) -> list[Special]:
@@ -137,8 +144,8 @@ def _next_cycle(field, branch: Branch, u, chord, tolerance, ds_max, fold_resolut
             continue
         u_new, end, iterations = result
         M, orbit = monodromy(field, u_new[:n], u_new[n], u_new[-1])
-        new_chord = _newton_matrix(field, u_new, M, u_new[:n], end)
-        tangent = _tangent(new_chord, branch.tangent, w)
+        new_chord = newton_matrix(field, u_new, M, u_new[:n], end)
+        tangent = unit_tangent(new_chord, branch.tangent, w)
         length = float(np.linalg.norm(w * (u_new - u)))
         if tangent[-1] * branch.tangent[-1] < 0 and \
                 length > fold_resolution:  # a fold inside a long step: step again, shorter
@@ -154,8 +161,8 @@ def _point(cycle: Cycle) -> np.ndarray:
 
 
 def _scaled_size(u: np.ndarray, branch: Branch) -> float:
-    n = len(branch.hopf.state)
-    return float(np.linalg.norm(branch.weights[:n] * (u[:n] - branch.hopf.state)))
+    n = len(branch.centre)
+    return float(np.linalg.norm(branch.weights[:n] * (u[:n] - branch.centre)))
 
 
 def _last_point(field, branch: Branch):
@@ -164,7 +171,7 @@ def _last_point(field, branch: Branch):
         return np.concatenate([branch.hopf.state, [branch.hopf.period, branch.hopf.value]]), None
     u = _point(branch.cycles[-1])
     n = field.size
-    return u, _newton_matrix(field, u, monodromy(field, u[:n], u[n], u[-1])[0], u[:n])
+    return u, newton_matrix(field, u, monodromy(field, u[:n], u[n], u[-1])[0], u[:n])
 
 
 def _predict(branch: Branch, u: np.ndarray) -> np.ndarray:
@@ -185,38 +192,62 @@ def _step(field, branch: Branch, u: np.ndarray, chord, tolerance: float):
     """Broyden's iteration from the predictor, started on the chord: (u, phi_T(x_0),
     iterations), or None."""
     n, w = field.size, branch.weights
-    v = _predict(branch, u)
-    x_ref = v[:n].copy()
-    f_ref = field.f(x_ref, v[-1])
-    matrix = _newton_matrix(field, v, None, x_ref) if chord is None else chord.copy()
+    v0 = _predict(branch, u)
+    x_ref = v0[:n].copy()
+    f_ref = field.f(x_ref, v0[-1])
+    matrix = newton_matrix(field, v0, None, x_ref) if chord is None else chord.copy()
     matrix[n, :n] = f_ref
     matrix[n + 1] = branch.tangent * w
-    previous_norm, last_residual, step = np.inf, None, None
-    for iteration in range(1, _MAX_ITERATIONS + 1):
+
+    def residual(v):
         try:
             end = flow(field, v[:n], v[n], v[-1])
         except ArithmeticError:
             return None
-        residual = np.concatenate([end - v[:n], [f_ref @ (v[:n] - x_ref)],
-                                   [branch.tangent @ (w * (v - u)) - branch.ds]])
-        size = max(np.max(np.abs(w[:n] * (v[:n] - branch.hopf.state))), 1e-300)
-        norm = np.max(np.abs(w[:n] * residual[:n])) / size
+        values = np.concatenate([end - v[:n], [f_ref @ (v[:n] - x_ref)],
+                                 [branch.tangent @ (w * (v - u)) - branch.ds]])
+        size = max(np.max(np.abs(w[:n] * (v[:n] - branch.centre))), 1e-300)
+        return values, np.max(np.abs(w[:n] * values[:n])) / size, end
+
+    def period_column(matrix, end):  # d phi_T / dT at the predictor
+        matrix[:n, n] = field.f(end, v0[-1])
+
+    return broyden(residual, v0, matrix, tolerance, period_column)
+
+
+def broyden(residual: Callable, v: np.ndarray, matrix: np.ndarray, tolerance: float,
+            first: Callable | None = None):
+    """Broyden's method (the good update, Dennis & Schnabel 1996, sec. 8.1) from ``v`` on
+    the square ``matrix``: ``residual(v)`` gives (values, norm, extra) or None when it
+    cannot be evaluated; ``first(matrix, extra)`` may amend the matrix after the first
+    evaluation. Returns (v, extra, iterations) once norm < ``tolerance`` (after at least
+    one step), or None when it fails, diverges or runs out of iterations."""
+    previous_norm, last, step = np.inf, None, None
+    for iteration in range(1, _MAX_ITERATIONS + 1):
+        evaluated = residual(v)
+        if evaluated is None:
+            return None
+        values, norm, extra = evaluated
         if norm < tolerance and iteration > 1:
-            return v, end, iteration
-        if norm > 2.0 * previous_norm and iteration > 2:
+            return v, extra, iteration
+        if not np.isfinite(norm) or (norm > 2.0 * previous_norm and iteration > 2):
             return None
         if iteration == 1:
-            matrix[:n, n] = field.f(end, v[-1])
-        else:  # Broyden's update of the chord with the last step's secant
-            change = residual - last_residual
+            if first is not None:
+                first(matrix, extra)
+        else:  # the rank-one update with the last step's secant
+            change = values - last
             matrix += np.outer(change - matrix @ step, step) / (step @ step)
-        previous_norm, last_residual = norm, residual
-        step = -np.linalg.solve(matrix, residual)
+        previous_norm, last = norm, values
+        try:
+            step = -np.linalg.solve(matrix, values)
+        except np.linalg.LinAlgError:
+            return None
         v = v + step
     return None
 
 
-def _newton_matrix(field, u: np.ndarray, M: np.ndarray | None, x_ref: np.ndarray,
+def newton_matrix(field, u: np.ndarray, M: np.ndarray | None, x_ref: np.ndarray,
                    end: np.ndarray | None = None):
     """[M - I, f(phi_T), dR/dp; f(x_ref), 0, 0; (arclength row, set by the caller)], dR/dp
     by a forward difference (its error, ~ tolerance / step = 1e-4, only slows the chord)."""
@@ -236,7 +267,7 @@ def _newton_matrix(field, u: np.ndarray, M: np.ndarray | None, x_ref: np.ndarray
     return matrix
 
 
-def _tangent(matrix: np.ndarray, previous: np.ndarray, w: np.ndarray) -> np.ndarray:
+def unit_tangent(matrix: np.ndarray, previous: np.ndarray, w: np.ndarray) -> np.ndarray:
     """The unit tangent (scaled) of the n + 1 equations, oriented along ``previous``."""
     system = matrix.copy()
     system[-1] = previous * w
