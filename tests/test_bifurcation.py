@@ -8,8 +8,10 @@ import pytest
 from normal_form import normal_form_field, two_parameter_field
 
 from shimmy_drake.nonlinear.continuation import continue_branch, start_branch
+from shimmy_drake.nonlinear.fold_curve import continue_fold
 from shimmy_drake.nonlinear.hopf import hopf_points
-from shimmy_drake.nonlinear.two_parameter import fold_curve, hopf_curve
+from shimmy_drake.nonlinear.two_parameter import hopf_curve
+from shimmy_drake.nonlinear.vector_field import Slice
 
 GRID = np.linspace(-0.7, 0.9, 5)  # mu; the Hopf point is at mu = 0
 
@@ -109,15 +111,32 @@ def test_hopf_curve_and_bautin_point_in_mu_and_a():
     assert mu == pytest.approx(0.0, abs=1e-10) and a == pytest.approx(0.0, abs=1e-6)
 
 
-def test_fold_curve_of_the_subcritical_normal_form():
-    """The fold mu = a^2 / (4 b) at each a."""
-    b = -1.3
-    field = two_parameter_field(3.0, a=0.8, b=b)
-    curve = fold_curve(field, ("mu", "a"), [1.0], GRID, amplitude_scale=0.5,
-                       steps=14, ds_max=0.5)
-    np.testing.assert_allclose(curve.points[:, 1], [1.0])
-    np.testing.assert_allclose(curve.points[:, 0], curve.points[:, 1] ** 2 / (4 * b),
-                               atol=1e-5)
+def test_fold_curve_continued_in_mu_and_a_is_the_closed_form():
+    """The fold of cycles of the subcritical normal form with a quintic term, continued in
+    (mu, a) from the fold of a one-parameter branch at a = 0.8: mu = a^2 / (4 b), r^2 =
+    -a / (2 b), T = 2 pi / omega, and the non-trivial multiplier exp(T r g'(r)) = 1 (g' = 0
+    there). Tolerances: the cycle residual (1e-8 of the amplitude over a period) bounds
+    |mu + a r^2 + b r^4| by about 1e-8 / T = 5e-9, and mu is stationary in r at the fold, so
+    an error of the fold condition enters mu squared: 1e-7 for mu leaves a factor 20; r^2
+    follows the fold condition (1e-8) to first order: 1e-6 relative."""
+    omega, a0, b = 3.0, 0.8, -1.3
+    field = two_parameter_field(omega, a=a0, b=b)
+    sliced = Slice(field, (GRID[0], a0), 0)
+    (hopf,) = hopf_points(sliced, GRID)
+    branch = continue_branch(sliced, start_branch(sliced, hopf, (-0.7, 0.9), 0.5, 0.02),
+                             steps=14, ds_max=0.5, until_fold=True)
+    curve = continue_fold(field, ("mu", "a"), branch, a0, [(-0.7, 0.9), (0.5, 1.4)],
+                          steps=3, ds=0.1)
+    mu, a = curve.points.T
+    assert curve.status == ("completed the steps", "completed the steps")
+    assert len(a) == 7 and a.min() < 0.7 and a.max() > 0.9 and np.all(np.diff(a) > 0)
+    np.testing.assert_allclose(mu, a * a / (4 * b), atol=1e-7)
+    radii = np.array([c.amplitudes["x"] for c in curve.cycles])
+    np.testing.assert_allclose(radii**2, -a / (2 * b), rtol=1e-6)
+    np.testing.assert_allclose(curve.periods, 2 * math.pi / omega, rtol=1e-9)
+    for cycle in curve.cycles:
+        (multiplier,) = cycle.nontrivial_multipliers
+        assert abs(multiplier - 1.0) < 1e-4
 
 
 def test_a_branch_saved_as_json_resumes_where_it_stopped():

@@ -1,7 +1,6 @@
 """Two-parameter continuation of a Hopf point: the exact linear stability boundary as a
 curve in (p_1, p_2), with its change of criticality (Bautin or generalised Hopf points,
-Kuznetsov 2004 sec. 8.3) marked; and the fold of cycles over p_2, the boundary of the
-region where a large disturbance starts shimmy although straight running is stable.
+Kuznetsov 2004 sec. 8.3) marked. The fold of cycles in two parameters is fold_curve.py.
 
 The curve g(p_1, p_2) = Re(lambda_critical) = 0 is followed by pseudo-arclength in the
 scaled plane (each parameter in units of its range): the tangent is normal to grad g
@@ -16,13 +15,11 @@ from collections.abc import Sequence
 import numpy as np
 
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.nonlinear.continuation import continue_branch, start_branch
 from shimmy_drake.nonlinear.hopf import (
     DEGENERATE,
     HopfPoint,
     growth,
     hopf_point,
-    hopf_points,
 )
 from shimmy_drake.nonlinear.vector_field import Slice, VectorField
 
@@ -108,34 +105,3 @@ def _correct(g, gradient, v: np.ndarray, tangent: np.ndarray | None):
         if np.linalg.norm(step) < 1e-12:
             return v
     return None
-
-
-@dataclasses.dataclass(frozen=True)
-class FoldCurve:
-    """Folds of cycles (p_1, p_2) and the amplitudes of the cycle there, one per p_2."""
-
-    keys: tuple[str, str]
-    points: np.ndarray  # (N, 2)
-    amplitudes: list[dict[str, float]]
-
-
-def fold_curve(field: VectorField, keys: tuple[str, str], values: Sequence[float],
-               grid: Sequence[float], *, amplitude_scale: float, steps: int = 40,
-               ds_max: float = 0.5) -> FoldCurve:
-    """The first fold of the cycles from the first Hopf point on ``grid`` (values of p_1)
-    at each p_2 of ``values``: a one-parameter continuation per p_2, stopped at the fold
-    (the fold's own two-parameter continuation, with the extended system of the monodromy's
-    second derivatives, is not implemented). A p_2 without a fold is left out."""
-    bounds = (float(min(grid)), float(max(grid)))
-    points, amplitudes = [], []
-    for value in values:
-        sliced = Slice(field, (bounds[0], value), 0)
-        found = hopf_points(sliced, grid)
-        if not found:
-            continue
-        branch = start_branch(sliced, found[0], bounds, amplitude_scale, 0.02)
-        continue_branch(sliced, branch, steps=steps, ds_max=ds_max, until_fold=True)
-        if branch.folds:
-            points.append((branch.folds[0].value, float(value)))
-            amplitudes.append(branch.folds[0].amplitudes)
-    return FoldCurve(tuple(keys), np.array(points).reshape(-1, 2), amplitudes)
