@@ -1,6 +1,7 @@
 """The ``shimmy-drake bifurcation`` command: Hopf points of the straight-running axle with
-their first Lyapunov coefficient, the branches of limit cycles from them by continuation
-(amplitude, period, Floquet stability, folds), and with ``--two`` the Hopf curve in two
+their first Lyapunov coefficient, the branches of limit cycles from them (or from a
+simulated cycle, ``--from-simulation``) by continuation (amplitude, period, Floquet
+stability, folds), and with ``--two`` the Hopf curve and the fold curve of cycles in two
 parameters over the linear stability map; as JSON, or as PNG and CSV files. Resumable."""
 
 import argparse
@@ -22,6 +23,14 @@ from shimmy_drake.errors import ShimmyError
 _MAX_STEERING = 0.5
 # A step of 1 in the scaled arclength is a steering amplitude change of about this [rad].
 _AMPLITUDE_SCALE = 0.1
+# --from-simulation: the default release angle psi_a [rad] (a fifth of the small-angle
+# range), the simulated time in periods of the least damped linear mode (the truck's
+# cycles attract by a multiplier 0.98-0.99 per period: 200 periods bring a 0.1 rad offset
+# within a few per cent, inside the shooting Newton's reach), and samples per period (the
+# cubic spline through them places the section crossing to ~1e-6 of the period).
+_RELEASE_ANGLE = 0.1
+_SETTLE_PERIODS = 200
+_SAMPLES_PER_PERIOD = 50
 
 
 def arguments(parser: argparse.ArgumentParser) -> None:
@@ -33,7 +42,16 @@ def arguments(parser: argparse.ArgumentParser) -> None:
                              "points locate the Hopf points (default 36)")
     parser.add_argument("--two", metavar="KEY=START:STOP[:N]",
                         help="second parameter: the Hopf curve in (param, two) over an N x N "
-                             "linear map (default 41)")
+                             "linear map (default 41), and the fold curve of cycles through "
+                             "the first fold of the branches")
+    parser.add_argument("--from-simulation", metavar="VALUE[:PSI_A]",
+                        help="start the branches from the cycle that a simulation at --param "
+                             "= VALUE settles on, released from psi_a = PSI_A rad (default "
+                             f"{_RELEASE_ANGLE}, at most {_MAX_STEERING}), instead of from the "
+                             f"Hopf points: {_SETTLE_PERIODS} periods of the least damped "
+                             "mode are simulated, the state at the last Poincare section "
+                             "crossing is converged by shooting, and the branch is continued "
+                             "both ways")
     parser.add_argument("--steps", type=int, default=50,
                         help="continuation steps per branch (default: 50)")
     parser.add_argument("--ds", type=float, default=0.5,
@@ -59,7 +77,7 @@ def run(args: argparse.Namespace) -> int:
     from shimmy_drake.io.output import write_text
     from shimmy_drake.io.progress import Progress
     from shimmy_drake.nonlinear.branch_state import branch_data, branch_from
-    from shimmy_drake.nonlinear.continuation import continue_branch, start_branch
+    from shimmy_drake.nonlinear.continuation import continue_branch
     from shimmy_drake.nonlinear.hopf import equilibrium, hopf_points
     from shimmy_drake.nonlinear.vector_field import axle_vector_field
     from shimmy_drake.tyres import all_tyre_names
@@ -71,35 +89,38 @@ def run(args: argparse.Namespace) -> int:
     positive(args.ds, "--ds", "scaled arclength")
     system = load(args)
     key, grid = _axis(args.param, "--param", system, 36)
+    bounds = (float(grid[0]), float(grid[-1]))
+    start = simulation_start(args.from_simulation, bounds) if args.from_simulation else None
+    second = _second_axis(args, system, key) if args.two else None
     model = build_front_axle(system, args.tyre)
     if "psi_a" not in model.state_names:
         raise ShimmyError(f"--system {args.system}: bifurcation needs a steered axle "
                           "(state psi_a)")
     field = axle_vector_field(model, key, system)
-    bounds = (float(grid[0]), float(grid[-1]))
     rates = [np.max(np.linalg.eigvals(field.jacobian(equilibrium(field, v), v)[1]).real)
              for v in grid]
     hopf = hopf_points(field, grid)
     partial = Path(args.out) / f"bifurcation_{args.tyre}.partial.json"
     signature = {"system": system.name, "overrides": args.overrides, "tyre": args.tyre,
                  "param": args.param, "steps": args.steps, "ds": args.ds}
+    if start is not None:
+        signature["from_simulation"] = args.from_simulation
     saved = _resumed(partial, signature) if args.resume else []
-    progress = Progress(f"bifurcation {args.tyre}", max(1, args.steps * len(hopf)))
-    branches = []
-    for k, h in enumerate(hopf):
-        branch = branch_from(saved[k]) if k < len(saved) else None
-        if branch is None:
-            q_psi = abs(h.eigenvector[model.state_names.index("psi_a")])
-            branch = start_branch(field, h, bounds, _AMPLITUDE_SCALE / (2.0 * q_psi), 0.02)
-        branches.append(branch)
+    count = 2 if start is not None else len(hopf)
+    fresh = [] if len(saved) >= count else (
+        _simulated_branches(args, model, system, field, key, bounds, start)
+        if start is not None else [_hopf_branch(model, field, h, bounds) for h in hopf])
+    branches = [branch_from(saved[k]) if k < len(saved) else fresh[k] for k in range(count)]
+    progress = Progress(f"bifurcation {args.tyre}", max(1, args.steps * count))
+
+    def save(b):
+        progress.advance()
+        write_text(partial, json.dumps({"signature": signature, "branches": [
+            branch_data(x) for x in branches]}))
+
+    for branch in branches:
         done = len(branch.cycles)
         progress.advance(done)
-
-        def save(b, branches=branches):
-            progress.advance()
-            write_text(partial, json.dumps({"signature": signature, "branches": [
-                branch_data(x) for x in branches]}))
-
         if branch.status == "running" and done < args.steps:
             continue_branch(field, branch, steps=args.steps - done, ds_max=args.ds,
                             max_amplitude={"psi_a": _MAX_STEERING}, on_step=save)
@@ -113,10 +134,68 @@ def run(args: argparse.Namespace) -> int:
     result = {"key": key, "grid": values[order], "stable": stable[order].tolist(),
               "hopf": hopf, "branches": branches}
     if args.two:
-        result["two"] = _two_parameter(args, system, model, key, bounds, hopf)
+        result["two"] = _two_parameter(args, system, model, key, bounds, second, hopf,
+                                       branches)
     if partial.exists():
         partial.unlink()
     return emit(args, lambda: document(result), lambda: write(result, system, args))
+
+
+def simulation_start(text: str, bounds: tuple[float, float]) -> tuple[float, float]:
+    """``--from-simulation VALUE[:PSI_A]`` as (value, release angle [rad]), VALUE inside
+    the --param range and 0 < PSI_A <= the small-angle limit."""
+    from shimmy_drake.errors import OptionError
+
+    lo, hi = min(bounds), max(bounds)
+    rule = (f"expected VALUE[:PSI_A] with VALUE in the --param range {lo:g} to {hi:g} and "
+            f"0 < PSI_A <= {_MAX_STEERING} rad (the small-angle range), e.g. "
+            f"{0.5 * (lo + hi):g}:{_RELEASE_ANGLE}")
+    value_text, sep, angle_text = text.partition(":")
+    try:
+        value = float(value_text)
+        angle = float(angle_text) if sep else _RELEASE_ANGLE
+    except ValueError as error:
+        raise OptionError("--from-simulation", f"'{text}'", rule) from error
+    if not (lo <= value <= hi and 0.0 < angle <= _MAX_STEERING):
+        raise OptionError("--from-simulation", f"'{text}'", rule)
+    return value, angle
+
+
+def _hopf_branch(model, field, hopf, bounds):
+    """A new branch from ``hopf``, its scaled step about _AMPLITUDE_SCALE rad of psi_a."""
+    from shimmy_drake.nonlinear.continuation import start_branch
+
+    q_psi = abs(hopf.eigenvector[model.state_names.index("psi_a")])
+    return start_branch(field, hopf, bounds, _AMPLITUDE_SCALE / (2.0 * q_psi), 0.02)
+
+
+def _simulated_branches(args, model, system, field, key, bounds, start):
+    """The two branches (up and down in the parameter) from the cycle simulated at
+    ``start`` = (value, release angle)."""
+    import numpy as np
+
+    from shimmy_drake.nonlinear.cycle_start import branches_from_cycle, cycle_from_simulation
+    from shimmy_drake.nonlinear.hopf import critical_pair, equilibrium
+    from shimmy_drake.nonlinear.simulation import simulate
+    from shimmy_drake.parameters import with_values
+
+    value, angle = start
+    where = f"--from-simulation {args.from_simulation}"
+    omega = critical_pair(field.jacobian(equilibrium(field, value), value)[1]).imag
+    if not omega > 0.0:
+        raise ShimmyError(f"{where}: the straight-running axle has no oscillating mode at "
+                          f"{key} = {value:g}")
+    duration = _SETTLE_PERIODS * 2.0 * np.pi / omega
+    try:
+        run = simulate(model, duration=duration, initial={"psi_a": angle},
+                       system=with_values(system, {key: value}, source=where),
+                       samples=_SETTLE_PERIODS * _SAMPLES_PER_PERIOD + 1, accuracy=1e-8)
+        states = np.array([run.states[n] for n in model.state_names])
+        cycle = cycle_from_simulation(field, value, run.time, states, section="psi_a")
+    except ShimmyError as error:
+        raise ShimmyError(f"{where}: {error}") from error
+    return branches_from_cycle(field, cycle, bounds,
+                               _AMPLITUDE_SCALE / cycle.amplitudes["psi_a"], 0.02)
 
 
 def _resumed(partial: Path, signature: dict) -> list[dict]:
@@ -132,13 +211,8 @@ def _resumed(partial: Path, signature: dict) -> list[dict]:
     return saved["branches"]
 
 
-def _two_parameter(args, system, model, key, bounds, hopf):
-    """The Hopf curve through the first Hopf point in (key, --two) and the linear map."""
-    import numpy as np
-
-    from shimmy_drake.analysis.maps import stability_map
-    from shimmy_drake.nonlinear.two_parameter import hopf_curve
-    from shimmy_drake.nonlinear.vector_field import axle_vector_field
+def _second_axis(args, system, key):
+    """--two as (key, grid, the system's value of it), checked before any work."""
     from shimmy_drake.parameters import value_of
 
     key2, grid2 = _axis(args.two, "--two", system, 41)
@@ -148,14 +222,43 @@ def _two_parameter(args, system, model, key, bounds, hopf):
     if not min(grid2) <= start2 <= max(grid2):
         raise ShimmyError(f"--two {args.two}: the system's {key2} = {start2:g} must lie in "
                           "the range (the Hopf curve starts there)")
+    return key2, grid2, start2
+
+
+def _two_parameter(args, system, model, key, bounds, second, hopf, branches):
+    """The Hopf curve through the first Hopf point in (key, --two), the fold curve of
+    cycles through the first fold of the branches (None without a fold) and the linear
+    map."""
+    import numpy as np
+
+    from shimmy_drake.analysis.maps import stability_map
+    from shimmy_drake.nonlinear.two_parameter import hopf_curve
+    from shimmy_drake.nonlinear.vector_field import axle_vector_field
+
+    key2, grid2, start2 = second
     if not hopf:
         raise ShimmyError(f"--two: no Hopf point in --param {args.param} to start from")
     field = axle_vector_field(model, (key, key2), system)
-    curve = hopf_curve(field, (key, key2), (hopf[0].value, start2),
-                       [bounds, (float(grid2[0]), float(grid2[-1]))])
+    both = [bounds, (float(grid2[0]), float(grid2[-1]))]
+    curve = hopf_curve(field, (key, key2), (hopf[0].value, start2), both)
+    folded = [b for b in branches if b.folds]
+    fold = _fold_curve(field, (key, key2), folded[0], start2, both) if folded else None
     axis1 = (key, np.linspace(bounds[0], bounds[1], len(grid2)))
     linear_map = stability_map(model, axis1, (key2, grid2))
-    return curve, linear_map
+    return curve, linear_map, fold
+
+
+def _fold_curve(field, keys, branch, start2, bounds):
+    """The fold curve of cycles; one that does not converge is an empty curve saying so
+    (the branches already computed are kept)."""
+    import numpy as np
+
+    from shimmy_drake.nonlinear.fold_curve import FoldCurve, continue_fold
+
+    try:
+        return continue_fold(field, keys, branch, start2, bounds)
+    except (ArithmeticError, np.linalg.LinAlgError):
+        return FoldCurve(keys, np.empty((0, 2)), [], ("the fold did not converge",) * 2)
 
 
 def document(result: dict) -> dict:
@@ -166,7 +269,8 @@ def document(result: dict) -> dict:
     for k, b in enumerate(result["branches"]):
         names = list(b.cycles[0].amplitudes) if b.cycles else ["psi_a"]
         branches.append({
-            "kind": "periodic", "hopf": k, "status": b.status,
+            "kind": "periodic", "hopf": k if b.hopf is not None else None,
+            "start": "hopf" if b.hopf is not None else "simulation", "status": b.status,
             "values": [c.value for c in b.cycles],
             "amplitude": {n: [c.amplitudes[n] for c in b.cycles] for n in names},
             "period": [c.period for c in b.cycles],
@@ -190,18 +294,24 @@ def document(result: dict) -> dict:
                              for s in b.specials if s.kind == "period_doubling"],
     }
     if "two" in result:
-        curve, _ = result["two"]
+        curve, _, fold = result["two"]
         doc["two_parameter"] = [{
             "kind": "hopf", "keys": list(curve.keys), "points": curve.points.tolist(),
             "l1": [h.l1 for h in curve.hopf], "quadratic": [h.quadratic for h in curve.hopf],
             "criticality": [h.criticality for h in curve.hopf],
             "bautin": [list(b) for b in curve.bautin]}]
+        if fold is not None:
+            doc["two_parameter"].append({
+                "kind": "fold", "keys": list(fold.keys), "points": fold.points.tolist(),
+                "period": fold.periods.tolist(),
+                "amplitude_psi_a": [a["psi_a"] for a in fold.amplitudes],
+                "status": list(fold.status)})
     return doc
 
 
 def write(result: dict, system, args) -> list[Path]:
     """bifurcation_<tyre>.png, one CSV per branch, the Hopf points' CSV, and with --two
-    bifurcation_<tyre>_two.png and its CSV."""
+    bifurcation_<tyre>_two.png, the Hopf curve's CSV and (with a fold) the fold curve's."""
     import matplotlib.pyplot as plt
     import numpy as np
 
@@ -230,12 +340,18 @@ def write(result: dict, system, args) -> list[Path]:
     paths.append(save_figure(figure, out / f"bifurcation_{tyre}.png"))
     plt.close(figure)
     if "two" in result:
-        curve, linear_map = result["two"]
+        curve, linear_map, fold = result["two"]
         paths.append(write_csv(out / f"bifurcation_{tyre}_hopf_curve.csv",
                                [*curve.keys, "frequency_hz", "l1", "quadratic", "criticality"],
                                [[*p, h.frequency_hz, h.l1, h.quadratic, h.criticality]
                                 for p, h in zip(curve.points, curve.hopf, strict=True)]))
-        figure = plot_hopf_curve(curve, linear_map, system)
+        if fold is not None:
+            names = list(fold.amplitudes[0]) if fold.cycles else []
+            paths.append(write_csv(out / f"bifurcation_{tyre}_fold_curve.csv",
+                                   [*fold.keys, "period_s", *[f"amplitude_{n}" for n in names]],
+                                   [[*p, c.period, *[c.amplitudes[n] for n in names]]
+                                    for p, c in zip(fold.points, fold.cycles, strict=True)]))
+        figure = plot_hopf_curve(curve, linear_map, system, fold)
         paths.append(save_figure(figure, out / f"bifurcation_{tyre}_two.png"))
         plt.close(figure)
     return paths

@@ -31,7 +31,9 @@ def hopf_from(d: dict) -> HopfPoint:
 def branch_data(branch: Branch) -> dict:
     """Everything :func:`branch_from` needs to continue ``branch``."""
     return {
-        "hopf": hopf_data(branch.hopf), "bounds": list(branch.bounds),
+        "hopf": None if branch.hopf is None else hopf_data(branch.hopf),
+        "equilibrium": None if branch.equilibrium is None else branch.equilibrium.tolist(),
+        "bounds": list(branch.bounds),
         "weights": branch.weights.tolist(), "tangent": branch.tangent.tolist(),
         "ds": branch.ds, "status": branch.status,
         "cycles": [{"value": c.value, "period": c.period, "state": c.state.tolist(),
@@ -45,6 +47,9 @@ def branch_data(branch: Branch) -> dict:
 def branch_from(d: dict) -> Branch:
     cycles = [Cycle(c["value"], c["period"], np.asarray(c["state"]), c["amplitudes"],
                     _from_complex(c["multipliers"])) for c in d["cycles"]]
-    return Branch(hopf_from(d["hopf"]), tuple(d["bounds"]), np.asarray(d["weights"]), cycles,
+    hopf = None if d["hopf"] is None else hopf_from(d["hopf"])
+    centre = d.get("equilibrium")
+    return Branch(hopf, tuple(d["bounds"]), np.asarray(d["weights"]), cycles,
                   [Special(s["kind"], s["value"], s["amplitudes"]) for s in d["specials"]],
-                  np.asarray(d["tangent"]), d["ds"], d["status"])
+                  np.asarray(d["tangent"]), d["ds"], d["status"],
+                  None if centre is None else np.asarray(centre))

@@ -1,6 +1,6 @@
 """Bifurcation diagrams: the steady shimmy amplitude and period of the cycles against the
 continuation parameter (stable solid, unstable dashed, Hopf points and folds marked), and
-the two-parameter Hopf curve over the linear stability map."""
+the two-parameter Hopf and fold curves over the linear stability map."""
 
 from collections.abc import Sequence
 
@@ -8,6 +8,7 @@ import numpy as np
 
 from shimmy_drake.analysis.maps import StabilityMap
 from shimmy_drake.nonlinear.continuation import Branch
+from shimmy_drake.nonlinear.fold_curve import FoldCurve
 from shimmy_drake.nonlinear.hopf import HopfPoint
 from shimmy_drake.nonlinear.two_parameter import HopfCurve
 from shimmy_drake.parameters import axis_label
@@ -31,6 +32,20 @@ def _hopf_label(h: HopfPoint) -> str:
     return f"Hopf {h.value:.4g} ({h.criticality}, l1 = {h.l1:.3g}{extra})"
 
 
+def _curves(branch: Branch, state: str):
+    """(values, amplitudes of ``state``, periods, stable flags) of the branch, from its
+    Hopf point (amplitude 0) when it has one."""
+    cycles = branch.cycles
+    p = [c.value for c in cycles]
+    a = [c.amplitudes[state] for c in cycles]
+    period = [c.period for c in cycles]
+    flags = [c.stable for c in cycles]
+    if branch.hopf is not None:
+        h = branch.hopf
+        p, a, period, flags = [h.value, *p], [0.0, *a], [h.period, *period], [flags[0], *flags]
+    return np.array(p), np.array(a), np.array(period), flags
+
+
 def plot_bifurcation(key: str, equilibria: tuple[np.ndarray, np.ndarray],
                      hopf: list[HopfPoint], branches: list[Branch], title: str,
                      state: str = "psi_a", unit: str = "rad"):
@@ -45,16 +60,15 @@ def plot_bifurcation(key: str, equilibria: tuple[np.ndarray, np.ndarray],
     for k, (branch, colour) in enumerate(zip(branches, colours(), strict=False)):
         if not branch.cycles:
             continue
-        p = np.array([branch.hopf.value] + [c.value for c in branch.cycles])
-        a = np.array([0.0] + [c.amplitudes[state] for c in branch.cycles])
-        period = np.array([branch.hopf.period] + [c.period for c in branch.cycles])
-        flags = [branch.cycles[0].stable] + [c.stable for c in branch.cycles]
+        p, a, period, flags = _curves(branch, state)
         for start, stop, flag in _runs(flags):
             style = dict(color=colour, linestyle="-" if flag else "--", linewidth=2)
             top.plot(p[start:stop], a[start:stop], **style)
             bottom.plot(p[start:stop], period[start:stop] * 1e3, **style)
+        origin = f"Hopf {k + 1}" if branch.hopf is not None else \
+            f"the simulated cycle at {branch.cycles[0].value:.4g}"
         top.plot([], [], color=colour, linewidth=2,
-                 label=f"cycles from Hopf {k + 1} (stable solid, unstable dashed)")
+                 label=f"cycles from {origin} (stable solid, unstable dashed)")
         for fold in branch.folds:
             top.plot(fold.value, fold.amplitudes[state], "s", color=colour, markersize=8,
                      markeredgecolor="black",
@@ -80,10 +94,11 @@ def plot_bifurcation(key: str, equilibria: tuple[np.ndarray, np.ndarray],
     return figure
 
 
-def plot_hopf_curve(curve: HopfCurve, stability_map: StabilityMap, system):
-    """The Hopf curve (supercritical solid, subcritical dashed) and its Bautin points over
-    the linear map of the largest real part (at the system's speed unless speed is one of
-    the two parameters)."""
+def plot_hopf_curve(curve: HopfCurve, stability_map: StabilityMap, system,
+                    fold: FoldCurve | None = None):
+    """The Hopf curve (supercritical solid, subcritical dashed), its Bautin points and the
+    ``fold`` curve of cycles over the linear map of the largest real part (at the system's
+    speed unless speed is one of the two parameters)."""
     figure = plot_max_real(stability_map, system)
     axis = figure.axes[0]
     points = curve.points
@@ -99,6 +114,11 @@ def plot_hopf_curve(curve: HopfCurve, stability_map: StabilityMap, system):
         bx, by = b if x_first else b[::-1]
         axis.plot(bx, by, "*", color="magenta", markersize=16, markeredgecolor="black",
                   label=f"Bautin point ({b[0]:.4g}, {b[1]:.4g})")
+    if fold is not None and len(fold.points):
+        fx, fy = fold.points.T if x_first else fold.points.T[::-1]
+        axis.plot(fx, fy, color="cyan", linewidth=3, marker=".", markeredgecolor="black",
+                  label="fold of cycles by continuation (bistable between it and the Hopf "
+                        "curve)")
     axis.legend(loc="upper left", fontsize="small")
     law = getattr(system.tyre, "slip_law", "linear")
     axis.set_title(f"{system.name}\n{tyre_label(stability_map.tyre)} tyre, {law} slip law: "
