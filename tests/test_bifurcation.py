@@ -5,7 +5,10 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from normal_form import normal_form_field, two_parameter_field
+from test_cli_property import run_main
 
 from shimmy_drake.nonlinear.continuation import continue_branch, start_branch
 from shimmy_drake.nonlinear.fold_curve import continue_fold
@@ -75,6 +78,14 @@ def test_subcritical_branch_with_quintic_term_folds_at_the_closed_form():
     (["--param", "speed"], "KEY=START:STOP"),
     (["--param", "speed=5:40", "--steps", "0"], "--steps 0: must be positive"),
     (["--param", "speed=5:40", "--tyre", "tube"], "--tyre tube: not a tyre model"),
+    (["--param", "speed=5:40", "--two", "speed=1:5"], "must differ from --param"),
+    (["--param", "speed=5:40", "--from-simulation", "fast"],
+     "--from-simulation 'fast': expected VALUE[:PSI_A] with VALUE in the --param range 5 to 40"),
+    (["--param", "speed=5:40", "--from-simulation", "50"], "--from-simulation '50': expected"),
+    (["--param", "speed=5:40", "--from-simulation", "nan"], "--from-simulation 'nan': expected"),
+    (["--param", "speed=5:40", "--from-simulation", "20:0.7"], "0 < PSI_A <= 0.5 rad"),
+    (["--param", "speed=5:40", "--from-simulation", "20:0"], "--from-simulation '20:0'"),
+    (["--param", "speed=5:40", "--from-simulation", "20:0.1:3"], "'20:0.1:3': expected"),
 ])
 def test_bifurcation_errors_exit_with_one_line(capsys, argv, words):
     from shimmy_drake.cli import main
@@ -83,6 +94,34 @@ def test_bifurcation_errors_exit_with_one_line(capsys, argv, words):
     captured = capsys.readouterr()
     assert code == 2 and captured.out == ""
     assert captured.err.startswith("shimmy-drake: error:") and words in captured.err
+
+
+@settings(max_examples=300, deadline=None, derandomize=True, database=None)
+@given(st.one_of(st.text(max_size=12), st.builds(
+    lambda v, a: f"{v}:{a}", st.floats(allow_nan=True, allow_infinity=True),
+    st.floats(allow_nan=True, allow_infinity=True))))
+def test_from_simulation_is_a_value_in_range_and_a_small_angle_or_refused(text):
+    from shimmy_drake.commands.bifurcation import simulation_start
+    from shimmy_drake.errors import OptionError
+
+    try:
+        value, angle = simulation_start(text, (5.0, 40.0))
+    except OptionError as error:
+        assert str(error).startswith(f"--from-simulation '{text}': expected VALUE[:PSI_A]")
+        return
+    assert 5.0 <= value <= 40.0 and 0.0 < angle <= 0.5
+
+
+@settings(max_examples=40, deadline=None, derandomize=True, database=None)
+@given(st.one_of(st.floats(max_value=4.99), st.floats(min_value=40.01),
+                 st.sampled_from(["", ":", "20:", "20:-1", "20:inf", "1e400", "20:0.1:0.1"])))
+def test_cli_refuses_a_bad_simulation_start_in_one_line(value):
+    # the = form, so that argparse takes a negative value as the option's value
+    code, out, err = run_main(["bifurcation", "--param", "speed=5:40:3",
+                               f"--from-simulation={value}", "--json"])
+    assert code == 2 and out == ""
+    assert err.startswith(f"shimmy-drake: error: --from-simulation '{value}'")
+    assert len(err.strip().splitlines()) == 1
 
 
 def test_resume_refuses_a_partial_file_of_other_options(capsys, tmp_path):

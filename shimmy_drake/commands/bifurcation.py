@@ -90,8 +90,9 @@ def run(args: argparse.Namespace) -> int:
     system = load(args)
     key, grid = _axis(args.param, "--param", system, 36)
     bounds = (float(grid[0]), float(grid[-1]))
-    start = simulation_start(args.from_simulation, bounds) if args.from_simulation else None
-    second = _second_axis(args, system, key) if args.two else None
+    start = None if args.from_simulation is None else simulation_start(args.from_simulation,
+                                                                        bounds)
+    second = None if args.two is None else _second_axis(args, system, key)
     model = build_front_axle(system, args.tyre)
     if "psi_a" not in model.state_names:
         raise ShimmyError(f"--system {args.system}: bifurcation needs a steered axle "
@@ -133,7 +134,7 @@ def run(args: argparse.Namespace) -> int:
     order = np.argsort(values, kind="stable")
     result = {"key": key, "grid": values[order], "stable": stable[order].tolist(),
               "hopf": hopf, "branches": branches}
-    if args.two:
+    if second is not None:
         result["two"] = _two_parameter(args, system, model, key, bounds, second, hopf,
                                        branches)
     if partial.exists():
