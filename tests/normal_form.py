@@ -57,9 +57,9 @@ def normal_form_field(omega=1.0, a=-1.0, b=0.0, c=0.0) -> VectorField:
     return VectorField(HopfNormalForm_[None](omega, a, b, c), set_mu, ("x", "y"))
 
 
-def two_parameter_field(omega=1.0, a=1.0, b=-1.0) -> VectorField:
-    """The field of the normal form in (mu, a)."""
+def two_parameter_field(omega=1.0, a=1.0, b=-1.0, names=("x", "y")) -> VectorField:
+    """The field of the normal form in (mu, a), its states called ``names``."""
     def set_mu_a(context, values):
         context.get_mutable_numeric_parameter(0).SetFromVector(list(values))
 
-    return VectorField(HopfNormalForm_[None](omega, a, b, 0.0), set_mu_a, ("x", "y"))
+    return VectorField(HopfNormalForm_[None](omega, a, b, 0.0), set_mu_a, names)

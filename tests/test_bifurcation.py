@@ -178,6 +178,40 @@ def test_fold_curve_continued_in_mu_and_a_is_the_closed_form():
         assert abs(multiplier - 1.0) < 1e-4
 
 
+def test_json_document_carries_the_fold_curve_within_the_contract():
+    """The fold curve of the normal form (states named as the axle's) as the second
+    two_parameter item of the contract document: mu = a^2 / (4 b), psi_a^2 = -a / (2 b)."""
+    import json
+    from pathlib import Path
+
+    import jsonschema
+
+    from shimmy_drake.commands.bifurcation import document
+
+    omega, a0, b = 3.0, 0.8, -1.3
+    field = two_parameter_field(omega, a=a0, b=b, names=("psi_a", "y_a"))
+    sliced = Slice(field, (GRID[0], a0), 0)
+    (hopf,) = hopf_points(sliced, GRID)
+    branch = continue_branch(sliced, start_branch(sliced, hopf, (-0.7, 0.9), 0.5, 0.02),
+                             steps=14, ds_max=0.5, until_fold=True)
+    fold = continue_fold(field, ("mu", "a"), branch, a0, [(-0.7, 0.9), (0.5, 1.4)], steps=1)
+    curve = hopf_curve(field, ("mu", "a"), (0.0, a0), [(-0.7, 0.9), (0.5, 1.4)], steps=1)
+    result = {"key": "mu", "grid": GRID, "stable": list(GRID < 0), "hopf": [hopf],
+              "branches": [branch], "two": (curve, None, fold)}
+    doc = json.loads(json.dumps(document(result)))
+    jsonschema.validate(doc, json.loads(
+        (Path(__file__).parent / "contract" / "bifurcation.schema.json").read_text()))
+    hopf_item, fold_item = doc["two_parameter"]
+    assert (hopf_item["kind"], fold_item["kind"]) == ("hopf", "fold")
+    mu, a = np.array(fold_item["points"]).T
+    assert len(mu) == 3 and fold_item["keys"] == ["mu", "a"]
+    np.testing.assert_allclose(mu, a * a / (4 * b), atol=1e-7)
+    np.testing.assert_allclose(np.array(fold_item["amplitude_psi_a"]) ** 2, -a / (2 * b),
+                               rtol=1e-6)
+    np.testing.assert_allclose(fold_item["period"], 2 * math.pi / omega, rtol=1e-9)
+    assert doc["folds"][0]["value"] == pytest.approx(a0 * a0 / (4 * b), abs=1e-5)
+
+
 def test_a_branch_saved_as_json_resumes_where_it_stopped():
     import json
 

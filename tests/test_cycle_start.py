@@ -80,3 +80,27 @@ def test_a_record_too_short_for_two_periods_is_refused():
     time, states = drake_run(2.0, -1.5, 0.0, 0.3, 0.4, 5.0)  # 0.8 periods in its last half
     with pytest.raises(ShimmyError, match="simulate more periods"):
         cycle_from_simulation(normal_form_field(2.0, -1.5), 0.3, time, states)
+
+
+def test_a_branch_from_a_simulation_resumes_from_json_and_is_documented():
+    import json
+
+    from shimmy_drake.commands.bifurcation import document
+    from shimmy_drake.nonlinear.branch_state import branch_data, branch_from
+
+    omega, a, mu = 2.0, -1.5, 0.3
+    time, states = drake_run(omega, a, 0.0, mu, 0.05, 20.0)
+    field = normal_form_field(omega, a)
+    up, _ = branches_from_cycle(field, cycle_from_simulation(field, mu, time, states),
+                                (0.0, 1.0), 0.3, 0.2)
+    continue_branch(field, up, steps=1, ds_max=0.5)
+    resumed = branch_from(json.loads(json.dumps(branch_data(up))))
+    assert resumed.hopf is None and np.allclose(resumed.centre, 0.0)
+    continue_branch(field, resumed, steps=2, ds_max=0.5)
+    values = [c.value for c in resumed.cycles]
+    assert len(values) == 4 and values == sorted(values)
+    for c in resumed.cycles:
+        assert c.amplitudes["x"] == pytest.approx(math.sqrt(c.value / -a), rel=1e-6)
+    item = document({"key": "mu", "grid": np.array([0.0, 1.0]), "stable": [False, False],
+                     "hopf": [], "branches": [resumed]})["branches"][0]
+    assert (item["start"], item["hopf"]) == ("simulation", None)
