@@ -229,3 +229,41 @@ def test_a_branch_saved_as_json_resumes_where_it_stopped():
     assert len(radii) == 4 and radii == sorted(radii)
     for cycle in resumed.cycles:
         assert cycle.amplitudes["x"] == pytest.approx(math.sqrt(-cycle.value / a), rel=1e-6)
+
+
+def test_plots_draw_the_fold_curve_in_the_maps_axes_and_a_branch_without_hopf_point():
+    """The fold curve's points land in the map's (x, y) order, and a branch from a
+    simulated cycle starts at its first cycle, not at amplitude 0."""
+    from shimmy_drake.analysis.maps import StabilityMap
+    from shimmy_drake.nonlinear.continuation import Branch
+    from shimmy_drake.nonlinear.fold_curve import FoldCurve
+    from shimmy_drake.nonlinear.hopf import HopfPoint
+    from shimmy_drake.nonlinear.periodic_orbits import Cycle
+    from shimmy_drake.nonlinear.two_parameter import HopfCurve
+    from shimmy_drake.parameters import load_system
+    from shimmy_drake.plots.bifurcation import plot_bifurcation, plot_hopf_curve
+
+    speeds, casters = np.linspace(5.0, 40.0, 4), np.linspace(1.0, 6.0, 3)
+    grid = StabilityMap("straight_tangent", "truck", "speed", speeds, "axle.caster_deg",
+                        casters, np.array([20.0]), np.outer(casters - 3.0, speeds)[None],
+                        np.zeros((1, 3, 4), bool))
+    hopf = HopfPoint(20.0, 100.0, -1e-3, 0.0, 1.0, np.zeros(2), np.array([1.0, -1j]))
+    keys = ("axle.caster_deg", "speed")  # the map's y first
+    curve = HopfCurve(keys, np.array([[2.0, 10.0], [4.0, 30.0]]), [hopf, hopf], [])
+    cycles = [Cycle(v, 0.06, np.zeros(2), {"psi_a": 0.1 + v / 100, "y_a": 0.01},
+                    np.array([1.0, 0.5])) for v in (12.0, 14.0, 16.0)]
+    fold = FoldCurve(keys, np.array([[2.0, 12.0], [3.0, 14.0], [5.0, 16.0]]), cycles,
+                     ("completed the steps",) * 2)
+    figure = plot_hopf_curve(curve, grid, load_system("truck"), fold)
+    drawn = [line for line in figure.axes[0].lines if line.get_color() == "cyan"]
+    assert len(drawn) == 1
+    np.testing.assert_array_equal(drawn[0].get_xdata(), [12.0, 14.0, 16.0])
+    np.testing.assert_array_equal(drawn[0].get_ydata(), [2.0, 3.0, 5.0])
+    branch = Branch(None, (5.0, 40.0), np.ones(4), cycles, equilibrium=np.zeros(2))
+    figure = plot_bifurcation("speed", (speeds, speeds < 20.0), [], [branch], "title")
+    top = figure.axes[0]
+    (first,) = [line for line in top.lines
+                if len(line.get_xdata()) == 3 and line.get_color() != "black"]
+    np.testing.assert_array_equal(first.get_xdata(), [12.0, 14.0, 16.0])
+    np.testing.assert_allclose(first.get_ydata(), [0.22, 0.24, 0.26])
+    assert any("simulated cycle at 12" in t.get_text() for t in top.get_legend().get_texts())
