@@ -29,6 +29,8 @@ _AMPLITUDE_SCALE = 0.1
 # within a few per cent, inside the shooting Newton's reach), and samples per period (the
 # cubic spline through them places the section crossing to ~1e-6 of the period).
 _RELEASE_ANGLE = 0.1
+# --two: points of the fold curve each way from the branch's fold.
+_FOLD_POINTS = 30
 _SETTLE_PERIODS = 200
 _SAMPLES_PER_PERIOD = 50
 
@@ -243,23 +245,28 @@ def _two_parameter(args, system, model, key, bounds, second, hopf, branches):
     both = [bounds, (float(grid2[0]), float(grid2[-1]))]
     curve = hopf_curve(field, (key, key2), (hopf[0].value, start2), both)
     folded = [b for b in branches if b.folds]
-    fold = _fold_curve(field, (key, key2), folded[0], start2, both) if folded else None
+    fold = _fold_curve(args, field, (key, key2), folded[0], start2, both) if folded else None
     axis1 = (key, np.linspace(bounds[0], bounds[1], len(grid2)))
     linear_map = stability_map(model, axis1, (key2, grid2))
     return curve, linear_map, fold
 
 
-def _fold_curve(field, keys, branch, start2, bounds):
+def _fold_curve(args, field, keys, branch, start2, bounds):
     """The fold curve of cycles; one that does not converge is an empty curve saying so
     (the branches already computed are kept)."""
     import numpy as np
 
+    from shimmy_drake.io.progress import Progress
     from shimmy_drake.nonlinear.fold_curve import FoldCurve, continue_fold
 
+    progress = Progress(f"fold curve {args.tyre}", 2 * _FOLD_POINTS)
     try:
-        return continue_fold(field, keys, branch, start2, bounds)
+        curve = continue_fold(field, keys, branch, start2, bounds, steps=_FOLD_POINTS,
+                              on_point=progress.advance)
     except (ArithmeticError, np.linalg.LinAlgError):
-        return FoldCurve(keys, np.empty((0, 2)), [], ("the fold did not converge",) * 2)
+        curve = FoldCurve(keys, np.empty((0, 2)), [], ("the fold did not converge",) * 2)
+    progress.advance(max(0, progress.total - progress.done))  # the ends came early
+    return curve
 
 
 def document(result: dict) -> dict:

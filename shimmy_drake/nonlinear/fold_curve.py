@@ -12,8 +12,9 @@ system's Jacobian in (x_0, T),
 
     A(u) = [[M - I, f(phi_T(x_0))], [f(x_ref)^T, 0]]   ((n + 1) x (n + 1), M the monodromy),
 
-is singular exactly where the multiplier 1 is double, i.e. at a fold of cycles, and g is
-the last component of the solution of the bordered system
+is singular exactly where the multiplier 1 is not simple (at a fold of cycles, where a
+Jordan block (M - I) v = -f v_T appears), and g is the last component of the solution of
+the bordered system
 
     [[A, b], [c^T, 0]] [v; g] = [0; 1],
 
@@ -21,16 +22,22 @@ b and c the left and right singular vectors of A's smallest singular value at th
 converged point (so the bordered matrix stays regular at the fold and g changes sign
 through it). A is scaled first (states in units of the fold cycle's amplitudes, T in its
 period) so that its singular vectors do not depend on the units. The curve is followed by
-pseudo-arclength in the scaled u, the step adding tau . W (u - u_k) = ds: Newton's matrix
-[M - I, f(phi_T), dR/dp_1, dR/dp_2; f(x_ref), 0; grad g; tau W] (continuation.py's pieces, grad g
-by forward differences of g, one monodromy each) is the chord of the last converged point,
-improved by Broyden's update, so an iteration costs one flow and one monodromy.
+pseudo-arclength in the scaled u, the step adding tau . W (u - u_k) = ds. Newton's matrix
+
+    [[M - I, f(phi_T), dR/dp_1, dR/dp_2], [f(x_ref), 0, 0, 0], [grad g], [tau W]]
+
+(continuation.py's pieces; grad g by forward differences of g, one monodromy each) is the
+chord of the last converged point, improved by Broyden's update, so an iteration costs one
+flow and one monodromy. On the Hopf normal form with a quintic term the curve is
+mu = a^2 / (4 b) (tests/test_bifurcation.py).
 """
 
 import dataclasses
+from collections.abc import Callable
 
 import numpy as np
 
+from shimmy_drake.errors import ShimmyError
 from shimmy_drake.nonlinear.continuation import Branch, broyden, newton_matrix, unit_tangent
 from shimmy_drake.nonlinear.periodic_orbits import Cycle, flow, make_cycle, monodromy
 from shimmy_drake.nonlinear.vector_field import Slice, VectorField
@@ -46,7 +53,8 @@ _SHRUNK = 0.05
 @dataclasses.dataclass(frozen=True)
 class FoldCurve:
     """Folds of cycles along the curve in (p_1, p_2): points (N, 2), the fold cycle at
-    each (its ``value`` is p_1), and why each end stopped."""
+    each (its ``value`` is p_1), and why each end stopped (the end of smaller p_2 first;
+    the points run from it to the other)."""
 
     keys: tuple[str, str]
     points: np.ndarray  # (N, 2)
@@ -138,8 +146,8 @@ class _Problem:
             try:
                 end = flow(self.sliced(v)[0], v[:n], v[n], v[n + 1])
                 g, M, orbit = self.fold_function(v, f_ref)
-            except (ArithmeticError, np.linalg.LinAlgError):
-                return None
+            except (ArithmeticError, np.linalg.LinAlgError, ShimmyError):
+                return None  # a failed flow, or a parameter beyond its rule
             values = np.concatenate([end - v[:n], [f_ref @ (v[:n] - x_ref)], [g],
                                      [row @ (v - anchor) - length]])
             phase = values[n] / np.linalg.norm(f_ref / w[:n])
@@ -152,12 +160,15 @@ class _Problem:
 def continue_fold(field: VectorField, keys: tuple[str, str], branch: Branch,
                   fixed: float, bounds: tuple[tuple[float, float], tuple[float, float]], *,
                   steps: int = 30, ds: float = 0.05, ds_max: float = 0.2,
-                  tolerance: float = 1e-8) -> FoldCurve:
+                  tolerance: float = 1e-8,
+                  on_point: Callable[[], None] | None = None) -> FoldCurve:
     """The fold curve of ``field`` (in two parameters) through the first fold of
     ``branch`` (a one-parameter branch in p_1 at p_2 = ``fixed``), both ways until it
     leaves ``bounds`` (of p_1, p_2), its cycle shrinks towards a Bautin point, the step
-    underflows, or after ``steps`` points each way. Raises ArithmeticError when the fold
-    itself does not converge."""
+    underflows, or after ``steps`` points each way (``on_point`` is called after each).
+    ``ds`` and ``ds_max`` are scaled arclengths: states in units of the fold cycle's
+    amplitudes, T in its period, each parameter in its range. Raises ArithmeticError when
+    the fold itself does not converge."""
     if not branch.folds:
         raise ValueError("the branch has no fold of cycles to start from")
     fold = branch.folds[0]
@@ -168,7 +179,8 @@ def continue_fold(field: VectorField, keys: tuple[str, str], branch: Branch,
                    tolerance)
     halves, status = [], []
     for direction in (-1.0, 1.0):
-        points, why = _half(problem, start, direction, bounds, steps, ds, ds_max, tolerance)
+        points, why = _half(problem, start, direction, bounds, steps, (ds, ds_max),
+                            tolerance, on_point)
         halves.append(points)
         status.append(why)
     found = [*reversed(halves[0]), start[:2], *halves[1]]
@@ -208,12 +220,12 @@ def _start(problem: _Problem, u0: np.ndarray, tolerance: float):
     return u, _cycle(problem, u, M, orbit), problem.matrix(u, u[:n], M), problem.borders
 
 
-def _half(problem: _Problem, start, direction: float, bounds, steps: int, ds: float,
-          ds_max: float, tolerance: float):
+def _half(problem: _Problem, start, direction: float, bounds, steps: int,
+          lengths: tuple[float, float], tolerance: float, on_point):
     """The points of the curve from ``start`` with p_2 moving along ``direction``, and why
     it stopped."""
     n, w = problem.n, problem.weights
-    u, first, matrix, problem.borders = start
+    (ds, ds_max), (u, first, matrix, problem.borders) = lengths, start
     previous = np.zeros(n + 3)
     previous[-1] = direction
     tangent = unit_tangent(matrix, previous, w)
@@ -236,6 +248,8 @@ def _half(problem: _Problem, start, direction: float, bounds, steps: int, ds: fl
         tangent = unit_tangent(matrix, tangent, w)
         cycle = _cycle(problem, v, M, orbit)
         points.append((v, cycle))
+        if on_point is not None:
+            on_point()
         u = v
         if iterations <= 4:
             ds = min(ds_max, 1.5 * ds)
