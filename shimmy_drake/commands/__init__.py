@@ -27,7 +27,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "fit": ("measured", "fit tyre parameters to measured frequency responses (thesis "
                         "appendix C)"),
     "bifurcation": ("bifurcation", "limit cycles by numerical continuation: Hopf points with "
-                                   "l1, branches, folds, the two-parameter Hopf curve"),
+                                   "l1, branches (from them or from a simulated cycle), folds, "
+                                   "the two-parameter Hopf and fold curves"),
     "ring": ("ring", "in-plane flexible ring tyre: Campbell diagram, free and forced response "
                      "(La Paglia et al.)"),
     "study": ("study", "Monte Carlo, sensitivity, grid or nonlinear map study on Dask"),

@@ -8,6 +8,7 @@ import argparse
 import json
 from pathlib import Path
 
+from shimmy_drake.commands.bifurcation_output import document, write
 from shimmy_drake.commands.common import (
     Command,
     emit,
@@ -267,102 +268,6 @@ def _fold_curve(args, field, keys, branch, start2, bounds):
         curve = FoldCurve(keys, np.empty((0, 2)), [], ("the fold did not converge",) * 2)
     progress.advance(max(0, progress.total - progress.done))  # the ends came early
     return curve
-
-
-def document(result: dict) -> dict:
-    """The JSON of ``bifurcation --json`` (tests/contract/bifurcation.schema.json)."""
-    import numpy as np
-
-    branches, folds = [], []
-    for k, b in enumerate(result["branches"]):
-        names = list(b.cycles[0].amplitudes) if b.cycles else ["psi_a"]
-        branches.append({
-            "kind": "periodic", "hopf": k if b.hopf is not None else None,
-            "start": "hopf" if b.hopf is not None else "simulation", "status": b.status,
-            "values": [c.value for c in b.cycles],
-            "amplitude": {n: [c.amplitudes[n] for c in b.cycles] for n in names},
-            "period": [c.period for c in b.cycles],
-            "stable": [c.stable for c in b.cycles],
-            "largest_multiplier": [float(np.max(np.abs(c.nontrivial_multipliers)))
-                                   for c in b.cycles],
-            "trivial_multiplier_error": [abs(c.trivial_multiplier - 1.0) for c in b.cycles]})
-        folds += [{"value": f.value, "amplitude_psi_a": f.amplitudes["psi_a"], "branch": k}
-                  for f in b.folds]
-    doc = {
-        "param": {"key": result["key"], "start": float(result["grid"][0]),
-                  "stop": float(result["grid"][-1])},
-        "equilibria": {"values": [float(v) for v in result["grid"]],
-                       "stable": [bool(s) for s in result["stable"]]},
-        "hopf": [{"value": h.value, "frequency_hz": h.frequency_hz, "l1": h.l1,
-                  "quadratic": h.quadratic, "criticality": h.criticality,
-                  "period": h.period} for h in result["hopf"]],
-        "branches": branches, "folds": folds,
-        "period_doublings": [{"value": s.value, "branch": k}
-                             for k, b in enumerate(result["branches"])
-                             for s in b.specials if s.kind == "period_doubling"],
-    }
-    if "two" in result:
-        curve, _, fold = result["two"]
-        doc["two_parameter"] = [{
-            "kind": "hopf", "keys": list(curve.keys), "points": curve.points.tolist(),
-            "l1": [h.l1 for h in curve.hopf], "quadratic": [h.quadratic for h in curve.hopf],
-            "criticality": [h.criticality for h in curve.hopf],
-            "bautin": [list(b) for b in curve.bautin]}]
-        if fold is not None:
-            doc["two_parameter"].append({
-                "kind": "fold", "keys": list(fold.keys), "points": fold.points.tolist(),
-                "period": fold.periods.tolist(),
-                "amplitude_psi_a": [a["psi_a"] for a in fold.amplitudes],
-                "status": list(fold.status)})
-    return doc
-
-
-def write(result: dict, system, args) -> list[Path]:
-    """bifurcation_<tyre>.png, one CSV per branch, the Hopf points' CSV, and with --two
-    bifurcation_<tyre>_two.png, the Hopf curve's CSV and (with a fold) the fold curve's."""
-    import matplotlib.pyplot as plt
-    import numpy as np
-
-    from shimmy_drake.io.output import save_figure, write_csv
-    from shimmy_drake.plots.bifurcation import plot_bifurcation, plot_hopf_curve
-    from shimmy_drake.tyres import tyre_label
-
-    out, tyre = Path(args.out), args.tyre
-    law = getattr(system.tyre, "slip_law", "linear")
-    paths = [write_csv(out / f"bifurcation_{tyre}_hopf.csv",
-                       ["value", "frequency_hz", "l1", "quadratic", "criticality"],
-                       [[h.value, h.frequency_hz, h.l1, h.quadratic, h.criticality]
-                        for h in result["hopf"]])]
-    for k, b in enumerate(result["branches"]):
-        names = list(b.cycles[0].amplitudes) if b.cycles else []
-        paths.append(write_csv(
-            out / f"bifurcation_{tyre}_branch{k + 1}.csv",
-            [result["key"], "period_s", *[f"amplitude_{n}" for n in names], "stable",
-             "largest_multiplier"],
-            [[c.value, c.period, *[c.amplitudes[n] for n in names], c.stable,
-              float(np.max(np.abs(c.nontrivial_multipliers)))] for c in b.cycles]))
-    title = (f"{system.name}: limit cycles by continuation\n{tyre_label(tyre)} tyre, "
-             f"{law} slip law")
-    figure = plot_bifurcation(result["key"], (result["grid"], np.array(result["stable"])),
-                              result["hopf"], result["branches"], title)
-    paths.append(save_figure(figure, out / f"bifurcation_{tyre}.png"))
-    plt.close(figure)
-    if "two" in result:
-        curve, linear_map, fold = result["two"]
-        paths.append(write_csv(out / f"bifurcation_{tyre}_hopf_curve.csv",
-                               [*curve.keys, "frequency_hz", "l1", "quadratic", "criticality"],
-                               [[*p, h.frequency_hz, h.l1, h.quadratic, h.criticality]
-                                for p, h in zip(curve.points, curve.hopf, strict=True)]))
-        if fold is not None:
-            names = list(fold.amplitudes[0]) if fold.cycles else []
-            paths.append(write_csv(out / f"bifurcation_{tyre}_fold_curve.csv",
-                                   [*fold.keys, "period_s", *[f"amplitude_{n}" for n in names]],
-                                   [[*p, c.period, *[c.amplitudes[n] for n in names]]
-                                    for p, c in zip(fold.points, fold.cycles, strict=True)]))
-        figure = plot_hopf_curve(curve, linear_map, system, fold)
-        paths.append(save_figure(figure, out / f"bifurcation_{tyre}_two.png"))
-        plt.close(figure)
-    return paths
 
 
 COMMANDS = {"bifurcation": Command(arguments, run)}
