@@ -104,6 +104,8 @@ def run(args: argparse.Namespace) -> int:
     rates = [np.max(np.linalg.eigvals(field.jacobian(equilibrium(field, v), v)[1]).real)
              for v in grid]
     hopf = hopf_points(field, grid)
+    if second is not None and not hopf:
+        raise ShimmyError(f"--two: no Hopf point in --param {args.param} to start from")
     partial = Path(args.out) / f"bifurcation_{args.tyre}.partial.json"
     signature = {"system": system.name, "overrides": args.overrides, "tyre": args.tyre,
                  "param": args.param, "steps": args.steps, "ds": args.ds}
@@ -240,8 +242,6 @@ def _two_parameter(args, system, model, key, bounds, second, hopf, branches):
     from shimmy_drake.nonlinear.vector_field import axle_vector_field
 
     key2, grid2, start2 = second
-    if not hopf:
-        raise ShimmyError(f"--two: no Hopf point in --param {args.param} to start from")
     field = axle_vector_field(model, (key, key2), system)
     both = [bounds, (float(grid2[0]), float(grid2[-1]))]
     curve = hopf_curve(field, (key, key2), (hopf[0].value, start2), both)
