@@ -46,6 +46,14 @@ def _curves(branch: Branch, state: str):
     return np.array(p), np.array(a), np.array(period), flags
 
 
+def _simulated_origin(branch: Branch) -> str:
+    """'the simulated cycle at V, up' (or down: the branch's direction)."""
+    cycles = branch.cycles
+    way = "" if len(cycles) < 2 else (", up" if cycles[1].value > cycles[0].value
+                                      else ", down")
+    return f"the simulated cycle at {cycles[0].value:.4g}{way}"
+
+
 def plot_bifurcation(key: str, equilibria: tuple[np.ndarray, np.ndarray],
                      hopf: list[HopfPoint], branches: list[Branch], title: str,
                      state: str = "psi_a", unit: str = "rad"):
@@ -65,8 +73,7 @@ def plot_bifurcation(key: str, equilibria: tuple[np.ndarray, np.ndarray],
             style = dict(color=colour, linestyle="-" if flag else "--", linewidth=2)
             top.plot(p[start:stop], a[start:stop], **style)
             bottom.plot(p[start:stop], period[start:stop] * 1e3, **style)
-        origin = f"Hopf {k + 1}" if branch.hopf is not None else \
-            f"the simulated cycle at {branch.cycles[0].value:.4g}"
+        origin = f"Hopf {k + 1}" if branch.hopf is not None else _simulated_origin(branch)
         top.plot([], [], color=colour, linewidth=2,
                  label=f"cycles from {origin} (stable solid, unstable dashed)")
         for fold in branch.folds:
