@@ -30,10 +30,10 @@ _AMPLITUDE_SCALE = 0.1
 # within a few per cent, inside the shooting Newton's reach), and samples per period (the
 # cubic spline through them places the section crossing to ~1e-6 of the period).
 _RELEASE_ANGLE = 0.1
-# --two: points of the fold curve each way from the branch's fold.
-_FOLD_POINTS = 30
 _SETTLE_PERIODS = 200
 _SAMPLES_PER_PERIOD = 50
+# --two: points of the fold curve each way from the branch's fold.
+_FOLD_POINTS = 30
 
 
 def arguments(parser: argparse.ArgumentParser) -> None:
