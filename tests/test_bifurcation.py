@@ -197,12 +197,12 @@ def test_json_document_carries_the_fold_curve_within_the_contract():
     fold = continue_fold(field, ("mu", "a"), branch, a0, [(-0.7, 0.9), (0.5, 1.4)], steps=1)
     curve = hopf_curve(field, ("mu", "a"), (0.0, a0), [(-0.7, 0.9), (0.5, 1.4)], steps=1)
     result = {"key": "mu", "grid": GRID, "stable": list(GRID < 0), "hopf": [hopf],
-              "branches": [branch], "two": (curve, None, fold)}
+              "branches": [branch], "two": (curve, None, [(0, fold)])}
     doc = json.loads(json.dumps(document(result)))
     jsonschema.validate(doc, json.loads(
         (Path(__file__).parent / "contract" / "bifurcation.schema.json").read_text()))
     hopf_item, fold_item = doc["two_parameter"]
-    assert (hopf_item["kind"], fold_item["kind"]) == ("hopf", "fold")
+    assert (hopf_item["kind"], fold_item["kind"], fold_item["branch"]) == ("hopf", "fold", 0)
     mu, a = np.array(fold_item["points"]).T
     assert len(mu) == 3 and fold_item["keys"] == ["mu", "a"]
     np.testing.assert_allclose(mu, a * a / (4 * b), atol=1e-7)
@@ -254,7 +254,7 @@ def test_plots_draw_the_fold_curve_in_the_maps_axes_and_a_branch_without_hopf_po
                     np.array([1.0, 0.5])) for v in (12.0, 14.0, 16.0)]
     fold = FoldCurve(keys, np.array([[2.0, 12.0], [3.0, 14.0], [5.0, 16.0]]), cycles,
                      ("completed the steps",) * 2)
-    figure = plot_hopf_curve(curve, grid, load_system("truck"), fold)
+    figure = plot_hopf_curve(curve, grid, load_system("truck"), [fold])
     drawn = [line for line in figure.axes[0].lines if line.get_color() == "cyan"]
     assert len(drawn) == 1
     np.testing.assert_array_equal(drawn[0].get_xdata(), [12.0, 14.0, 16.0])

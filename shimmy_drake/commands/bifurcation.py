@@ -32,8 +32,8 @@ _AMPLITUDE_SCALE = 0.1
 _RELEASE_ANGLE = 0.1
 _SETTLE_PERIODS = 200
 _SAMPLES_PER_PERIOD = 50
-# --two: points of the fold curve each way from the branch's fold.
-_FOLD_POINTS = 30
+# --two: points of each fold curve each way from its branch's fold.
+_FOLD_POINTS = 20
 
 
 def arguments(parser: argparse.ArgumentParser) -> None:
@@ -46,7 +46,7 @@ def arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--two", metavar="KEY=START:STOP[:N]",
                         help="second parameter: the Hopf curve in (param, two) over an N x N "
                              "linear map (default 41), and the fold curve of cycles through "
-                             "the first fold of the branches")
+                             "each fold of the branches")
     parser.add_argument("--from-simulation", metavar="VALUE[:PSI_A]",
                         help="start the branches from the cycle that a simulation at --param "
                              "= VALUE settles on, released from psi_a = PSI_A rad (default "
@@ -232,9 +232,8 @@ def _second_axis(args, system, key):
 
 
 def _two_parameter(args, system, model, key, bounds, second, hopf, branches):
-    """The Hopf curve through the first Hopf point in (key, --two), the fold curve of
-    cycles through the first fold of the branches (None without a fold) and the linear
-    map."""
+    """The Hopf curve through the first Hopf point in (key, --two), the linear map, and a
+    fold curve of cycles through each fold of the branches (with the branch's index)."""
     import numpy as np
 
     from shimmy_drake.analysis.maps import stability_map
@@ -245,25 +244,26 @@ def _two_parameter(args, system, model, key, bounds, second, hopf, branches):
     field = axle_vector_field(model, (key, key2), system)
     both = [bounds, (float(grid2[0]), float(grid2[-1]))]
     curve = hopf_curve(field, (key, key2), (hopf[0].value, start2), both)
-    folded = [b for b in branches if b.folds]
-    fold = _fold_curve(args, field, (key, key2), folded[0], start2, both) if folded else None
+    folds = [(k, _fold_curve(args, field, (key, key2), b, j, start2, both))
+             for k, b in enumerate(branches) for j in range(len(b.folds))]
     axis1 = (key, np.linspace(bounds[0], bounds[1], len(grid2)))
     linear_map = stability_map(model, axis1, (key2, grid2))
-    return curve, linear_map, fold
+    return curve, linear_map, folds
 
 
-def _fold_curve(args, field, keys, branch, start2, bounds):
-    """The fold curve of cycles; one that does not converge is an empty curve saying so
-    (the branches already computed are kept)."""
+def _fold_curve(args, field, keys, branch, which, start2, bounds):
+    """The fold curve of cycles through fold ``which`` of ``branch``; one that does not
+    converge is an empty curve saying so (the branches already computed are kept)."""
     import numpy as np
 
     from shimmy_drake.io.progress import Progress
     from shimmy_drake.nonlinear.fold_curve import FoldCurve, continue_fold
 
-    progress = Progress(f"fold curve {args.tyre}", 2 * _FOLD_POINTS)
+    fold = branch.folds[which]
+    progress = Progress(f"fold curve from {fold.value:.4g}", 2 * _FOLD_POINTS)
     try:
-        curve = continue_fold(field, keys, branch, start2, bounds, steps=_FOLD_POINTS,
-                              on_point=progress.advance)
+        curve = continue_fold(field, keys, branch, start2, bounds, which=which,
+                              steps=_FOLD_POINTS, on_point=progress.advance)
     except (ArithmeticError, np.linalg.LinAlgError):
         curve = FoldCurve(keys, np.empty((0, 2)), [], ("the fold did not converge",) * 2)
     progress.advance(max(0, progress.total - progress.done))  # the ends came early

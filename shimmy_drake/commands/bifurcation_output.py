@@ -37,24 +37,23 @@ def document(result: dict) -> dict:
                              for s in b.specials if s.kind == "period_doubling"],
     }
     if "two" in result:
-        curve, _, fold = result["two"]
+        curve, _, folds = result["two"]
         doc["two_parameter"] = [{
             "kind": "hopf", "keys": list(curve.keys), "points": curve.points.tolist(),
             "l1": [h.l1 for h in curve.hopf], "quadratic": [h.quadratic for h in curve.hopf],
             "criticality": [h.criticality for h in curve.hopf],
             "bautin": [list(b) for b in curve.bautin]}]
-        if fold is not None:
-            doc["two_parameter"].append({
-                "kind": "fold", "keys": list(fold.keys), "points": fold.points.tolist(),
-                "period": fold.periods.tolist(),
-                "amplitude_psi_a": [a["psi_a"] for a in fold.amplitudes],
-                "status": list(fold.status)})
+        doc["two_parameter"] += [{
+            "kind": "fold", "branch": k, "keys": list(fold.keys),
+            "points": fold.points.tolist(), "period": fold.periods.tolist(),
+            "amplitude_psi_a": [a["psi_a"] for a in fold.amplitudes],
+            "status": list(fold.status)} for k, fold in folds]
     return doc
 
 
 def write(result: dict, system, args) -> list[Path]:
     """bifurcation_<tyre>.png, one CSV per branch, the Hopf points' CSV, and with --two
-    bifurcation_<tyre>_two.png, the Hopf curve's CSV and (with a fold) the fold curve's."""
+    bifurcation_<tyre>_two.png, the Hopf curve's CSV and one CSV per fold curve."""
     import matplotlib.pyplot as plt
     import numpy as np
 
@@ -83,18 +82,18 @@ def write(result: dict, system, args) -> list[Path]:
     paths.append(save_figure(figure, out / f"bifurcation_{tyre}.png"))
     plt.close(figure)
     if "two" in result:
-        curve, linear_map, fold = result["two"]
+        curve, linear_map, folds = result["two"]
         paths.append(write_csv(out / f"bifurcation_{tyre}_hopf_curve.csv",
                                [*curve.keys, "frequency_hz", "l1", "quadratic", "criticality"],
                                [[*p, h.frequency_hz, h.l1, h.quadratic, h.criticality]
                                 for p, h in zip(curve.points, curve.hopf, strict=True)]))
-        if fold is not None:
+        for j, (_, fold) in enumerate(folds):
             names = list(fold.amplitudes[0]) if fold.cycles else []
-            paths.append(write_csv(out / f"bifurcation_{tyre}_fold_curve.csv",
+            paths.append(write_csv(out / f"bifurcation_{tyre}_fold_curve{j + 1}.csv",
                                    [*fold.keys, "period_s", *[f"amplitude_{n}" for n in names]],
                                    [[*p, c.period, *[c.amplitudes[n] for n in names]]
                                     for p, c in zip(fold.points, fold.cycles, strict=True)]))
-        figure = plot_hopf_curve(curve, linear_map, system, fold)
+        figure = plot_hopf_curve(curve, linear_map, system, [f for _, f in folds])
         paths.append(save_figure(figure, out / f"bifurcation_{tyre}_two.png"))
         plt.close(figure)
     return paths

@@ -159,19 +159,19 @@ class _Problem:
 
 def continue_fold(field: VectorField, keys: tuple[str, str], branch: Branch,
                   fixed: float, bounds: tuple[tuple[float, float], tuple[float, float]], *,
-                  steps: int = 30, ds: float = 0.05, ds_max: float = 0.2,
+                  which: int = 0, steps: int = 30, ds: float = 0.05, ds_max: float = 0.2,
                   tolerance: float = 1e-8,
                   on_point: Callable[[], None] | None = None) -> FoldCurve:
-    """The fold curve of ``field`` (in two parameters) through the first fold of
+    """The fold curve of ``field`` (in two parameters) through fold number ``which`` of
     ``branch`` (a one-parameter branch in p_1 at p_2 = ``fixed``), both ways until it
     leaves ``bounds`` (of p_1, p_2), its cycle shrinks towards a Bautin point, the step
     underflows, or after ``steps`` points each way (``on_point`` is called after each).
     ``ds`` and ``ds_max`` are scaled arclengths: states in units of the fold cycle's
     amplitudes, T in its period, each parameter in its range. Raises ArithmeticError when
     the fold itself does not converge."""
-    if not branch.folds:
-        raise ValueError("the branch has no fold of cycles to start from")
-    fold = branch.folds[0]
+    if not 0 <= which < len(branch.folds):
+        raise ValueError(f"the branch has no fold of cycles number {which} to start from")
+    fold = branch.folds[which]
     cycle = min(branch.cycles, key=lambda c: sum(
         abs(c.amplitudes[k] - a) for k, a in fold.amplitudes.items()))
     problem = _Problem(field, _weights(cycle, bounds))

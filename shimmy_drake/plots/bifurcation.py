@@ -102,9 +102,9 @@ def plot_bifurcation(key: str, equilibria: tuple[np.ndarray, np.ndarray],
 
 
 def plot_hopf_curve(curve: HopfCurve, stability_map: StabilityMap, system,
-                    fold: FoldCurve | None = None):
+                    folds: Sequence[FoldCurve] = ()):
     """The Hopf curve (supercritical solid, subcritical dashed), its Bautin points and the
-    ``fold`` curve of cycles over the linear map of the largest real part (at the system's
+    fold curves of cycles over the linear map of the largest real part (at the system's
     speed unless speed is one of the two parameters)."""
     figure = plot_max_real(stability_map, system)
     axis = figure.axes[0]
@@ -121,11 +121,11 @@ def plot_hopf_curve(curve: HopfCurve, stability_map: StabilityMap, system,
         bx, by = b if x_first else b[::-1]
         axis.plot(bx, by, "*", color="magenta", markersize=16, markeredgecolor="black",
                   label=f"Bautin point ({b[0]:.4g}, {b[1]:.4g})")
-    if fold is not None and len(fold.points):
+    for k, fold in enumerate(f for f in folds if len(f.points)):
         fx, fy = fold.points.T if x_first else fold.points.T[::-1]
         axis.plot(fx, fy, color="cyan", linewidth=3, marker=".", markeredgecolor="black",
-                  label="fold of cycles by continuation (bistable between it and the Hopf "
-                        "curve)")
+                  label=None if k else "folds of cycles by continuation (bistable between "
+                                       "them and the subcritical Hopf curve)")
     axis.legend(loc="upper left", fontsize="small")
     law = getattr(system.tyre, "slip_law", "linear")
     axis.set_title(f"{system.name}\n{tyre_label(stability_map.tyre)} tyre, {law} slip law: "
