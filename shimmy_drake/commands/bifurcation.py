@@ -33,7 +33,7 @@ _RELEASE_ANGLE = 0.1
 _SETTLE_PERIODS = 200
 _SAMPLES_PER_PERIOD = 50
 # --two: points of each fold curve each way from its branch's fold.
-_FOLD_POINTS = 20
+_FOLD_POINTS = 12
 
 
 def arguments(parser: argparse.ArgumentParser) -> None:
