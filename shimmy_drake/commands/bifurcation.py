@@ -6,6 +6,7 @@ parameters over the linear stability map; as JSON, or as PNG and CSV files. Resu
 
 import argparse
 import json
+import sys
 from pathlib import Path
 
 from shimmy_drake.commands.bifurcation_output import document, write
@@ -180,9 +181,9 @@ def _simulated_branches(args, model, system, field, key, bounds, start):
     ``start`` = (value, release angle)."""
     import numpy as np
 
+    from shimmy_drake.nonlinear.compiled import compiled_model
     from shimmy_drake.nonlinear.cycle_start import branches_from_cycle, cycle_from_simulation
     from shimmy_drake.nonlinear.hopf import critical_pair, equilibrium
-    from shimmy_drake.nonlinear.simulation import simulate
     from shimmy_drake.parameters import with_values
 
     value, angle = start
@@ -192,12 +193,15 @@ def _simulated_branches(args, model, system, field, key, bounds, start):
         raise ShimmyError(f"{where}: the straight-running axle has no oscillating mode at "
                           f"{key} = {value:g}")
     duration = _SETTLE_PERIODS * 2.0 * np.pi / omega
+    print(f"{where}: simulating {duration:.3g} s ({_SETTLE_PERIODS} periods) from psi_a = "
+          f"{angle:g} rad", file=sys.stderr, flush=True)
+    x0 = np.zeros(len(model.state_names))
+    x0[model.state_names.index("psi_a")] = angle
     try:
-        run = simulate(model, duration=duration, initial={"psi_a": angle},
-                       system=with_values(system, {key: value}, source=where),
-                       samples=_SETTLE_PERIODS * _SAMPLES_PER_PERIOD + 1, accuracy=1e-8)
-        states = np.array([run.states[n] for n in model.state_names])
-        cycle = cycle_from_simulation(field, value, run.time, states, section="psi_a")
+        run = compiled_model(model, with_values(system, {key: value}, source=where)).simulate(
+            x0, duration=duration, samples=_SETTLE_PERIODS * _SAMPLES_PER_PERIOD + 1,
+            integrator="runge_kutta5", accuracy=1e-8)
+        cycle = cycle_from_simulation(field, value, run.time, run.states, section="psi_a")
     except ShimmyError as error:
         raise ShimmyError(f"{where}: {error}") from error
     return branches_from_cycle(field, cycle, bounds,
