@@ -1,7 +1,7 @@
 """The freely castered wheel of Collins (1971): V-L stability maps of the point contact and
 stretched string theories for the 18x5.5 tyre at 775 and 3100 lb (figs 3, 5, 6, 7).
 
-    python examples/collins_castered_wheel.py [OUT_DIR]
+    python examples/collins_castered_wheel.py [OUT_DIR] [--quick]
 
 fig. 3: point contact boundaries of a structurally rigid machine (C_D = mu_1 = 0) as c_L and
 c_1 are added; fig. 5: stretched string amplitude-ratio contours by Smiley's truncation,
@@ -25,8 +25,11 @@ from shimmy_drake.analysis.maps import stability_map
 from shimmy_drake.io.output import save_figure
 from shimmy_drake.plots.maps import design_point, plot_amplitude_ratio
 
-TRAIL = ("machine.trail", np.linspace(0.01, 0.6, 121))  # [m], 0.4-24 in.
-SPEED = ("speed", np.linspace(1.0, 60.0, 121))  # [m/s]
+# --quick (the example test): the same figures on coarser grids.
+QUICK = "--quick" in sys.argv[1:]
+POINTS = 31 if QUICK else 121
+TRAIL = ("machine.trail", np.linspace(0.01, 0.6, POINTS))  # [m], 0.4-24 in.
+SPEED = ("speed", np.linspace(1.0, 60.0, POINTS))  # [m/s]
 LOADS = ("775lb", "3100lb")
 
 
@@ -102,4 +105,5 @@ def main(out: Path) -> None:
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1]) if len(sys.argv) > 1 else Path("shimmy-out"))
+    arguments = [a for a in sys.argv[1:] if a != "--quick"]
+    main(Path(arguments[0]) if arguments else Path("shimmy-out"))

@@ -1,6 +1,6 @@
 """Stability maps of the passenger car front axle (thesis sec. 4.3-4.6, figs 4.4-4.16).
 
-    python examples/passenger_car_maps.py [OUT_DIR]
+    python examples/passenger_car_maps.py [OUT_DIR] [--quick]
 
 fig. 4.7 (with figs 4.4-4.5's Hurwitz boundaries): largest real part, straight tangent,
 V = 25 m/s; figs 4.8-4.9: unstable areas of the Von Schlippe and rigid ring models at
@@ -19,8 +19,11 @@ from shimmy_drake.io.output import save_figure
 from shimmy_drake.plots.maps import plot_max_real, plot_unstable_areas
 from shimmy_drake.tyres import tyre_names
 
-CASTER = ("axle.caster_deg", np.linspace(-20.0, 20.0, 161))
-YAW = ("axle.yaw_stiffness", np.linspace(0.0, 5.0e4, 161))
+# --quick (the example test): the same figures on coarser grids.
+QUICK = "--quick" in sys.argv[1:]
+POINTS = 41 if QUICK else 161
+CASTER = ("axle.caster_deg", np.linspace(-20.0, 20.0, POINTS))
+YAW = ("axle.yaw_stiffness", np.linspace(0.0, 5.0e4, POINTS))
 # figs 4.10-4.16: (figure, key, changed value, tyre models)
 CHANGES = [
     ("4.10", "axle.lateral_damping", 460.0, None),
@@ -60,4 +63,5 @@ def main(out: Path) -> None:
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1]) if len(sys.argv) > 1 else Path("shimmy-out"))
+    arguments = [a for a in sys.argv[1:] if a != "--quick"]
+    main(Path(arguments[0]) if arguments else Path("shimmy-out"))

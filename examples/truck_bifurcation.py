@@ -3,7 +3,7 @@ of the straight-running axle with their first Lyapunov coefficient, the limit-cy
 branches from them with Floquet stability, folds of cycles, and the Hopf curve in speed x
 caster over the linear map.
 
-    python examples/truck_bifurcation.py [OUT_DIR]
+    python examples/truck_bifurcation.py [OUT_DIR] [--quick]
 
 Three cases, each in its own folder of OUT_DIR:
 
@@ -26,11 +26,10 @@ Three cases, each in its own folder of OUT_DIR:
   fold and the Hopf point the axle is bistable: straight running is stable, yet a large
   enough disturbance starts shimmy.
 
-With SHIMMY_DRAKE_QUICK=1 (the example test) each branch takes one step and no
-two-parameter curve.
+With ``--quick`` (the example test) each branch takes one step and no two-parameter
+curve.
 """
 
-import os
 import sys
 from pathlib import Path
 
@@ -52,8 +51,7 @@ CASES = {
 }
 
 
-def main(out: Path) -> None:
-    quick = os.environ.get("SHIMMY_DRAKE_QUICK") == "1"
+def main(out: Path, quick: bool = False) -> None:
     for name, (system, settings, param, two) in CASES.items():
         argv = ["bifurcation", "--system", system, "--param", param, "--out",
                 str(out / name), "--steps", "1" if quick else "60"]
@@ -66,4 +64,5 @@ def main(out: Path) -> None:
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1]) if len(sys.argv) > 1 else Path("shimmy-out"))
+    arguments = [a for a in sys.argv[1:] if a != "--quick"]
+    main(Path(arguments[0]) if arguments else Path("shimmy-out"), "--quick" in sys.argv[1:])

@@ -1,6 +1,6 @@
 """Eigenvalues and eigenvectors of the truck front axle (thesis ch. 5, figs 5.1-5.12).
 
-    python examples/truck_modes.py [OUT_DIR]
+    python examples/truck_modes.py [OUT_DIR] [--quick]
 
 figs 5.1-5.4: frequency, damping, amplitude ratio and phase of both suspension modes
 against caster, yaw stiffness, lateral stiffness and speed; figs 5.5-5.7: unstable areas
@@ -26,10 +26,13 @@ from shimmy_drake.plots.maps import (
 )
 from shimmy_drake.tyres import tyre_names
 
-CASTER = ("axle.caster_deg", np.linspace(-20.0, 20.0, 121))
-YAW = ("axle.yaw_stiffness", np.linspace(2.0e4, 2.5e5, 121))
-LATERAL = ("axle.lateral_stiffness", np.linspace(1.0e6, 7.0e6, 121))
-SPEED = ("speed", np.linspace(1.0, 40.0, 121))
+# --quick (the example test): the same figures on coarser grids.
+QUICK = "--quick" in sys.argv[1:]
+POINTS, MAP_POINTS = (31, 21) if QUICK else (121, 81)
+CASTER = ("axle.caster_deg", np.linspace(-20.0, 20.0, POINTS))
+YAW = ("axle.yaw_stiffness", np.linspace(2.0e4, 2.5e5, POINTS))
+LATERAL = ("axle.lateral_stiffness", np.linspace(1.0e6, 7.0e6, POINTS))
+SPEED = ("speed", np.linspace(1.0, 40.0, POINTS))
 
 
 def save(figure, path: Path) -> None:
@@ -50,8 +53,8 @@ def main(out: Path) -> None:
         maps = {t: stability_map(build_front_axle(system, t), x, y, [5.0, 25.0])
                 for t in tyre_names()}
         save(plot_unstable_areas(maps, system), out / f"fig_{figure}_unstable_areas.png")
-    grid = (("axle.caster_deg", np.linspace(-20, 20, 81)),
-            ("axle.yaw_stiffness", np.linspace(2.0e4, 2.5e5, 81)))
+    grid = (("axle.caster_deg", np.linspace(-20, 20, MAP_POINTS)),
+            ("axle.yaw_stiffness", np.linspace(2.0e4, 2.5e5, MAP_POINTS)))
     for figure, tyre in zip(("5_8", "5_9", "5_10"), tyre_names(), strict=True):
         m = least_damped_map(build_front_axle(system, tyre), *grid)
         save(plot_least_damped(m, system.name, tyre, design_point(system, m)),
@@ -64,4 +67,5 @@ def main(out: Path) -> None:
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1]) if len(sys.argv) > 1 else Path("shimmy-out"))
+    arguments = [a for a in sys.argv[1:] if a != "--quick"]
+    main(Path(arguments[0]) if arguments else Path("shimmy-out"))

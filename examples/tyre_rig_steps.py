@@ -1,6 +1,6 @@
 """Step responses of the three tyre models on the rig at 5 cm/s (thesis figs 3.1, 3.3, 3.4).
 
-    python examples/tyre_rig_steps.py [OUT_DIR]
+    python examples/tyre_rig_steps.py [OUT_DIR] [--quick]
 """
 
 import sys
@@ -14,20 +14,26 @@ from shimmy_drake.io.rig_inputs import INPUTS
 from shimmy_drake.tyres import tyre_names
 
 FIGURES = {"side_slip": "3.1", "yaw": "3.3", "turn_slip": "3.4"}
+# --quick (the example test): the first 0.5 m of rolling instead of 2 m.
+QUICK = "--quick" in sys.argv[1:]
+DISTANCE = 0.5 if QUICK else 2.0  # [m]
 
 
 def main(out: Path) -> None:
     system = load_system("passenger_car_tyre")  # table 3.1
     for name in INPUTS:
         responses = step_responses(system, tyre_names(), name, amplitude=np.radians(1.0),
-                                   speed=THESIS_STEP_SPEED, distance=2.0, samples=2001)
+                                   speed=THESIS_STEP_SPEED, distance=DISTANCE,
+                                   samples=int(1000 * DISTANCE) + 1)
         print(f"fig. {FIGURES[name]}: step in {name}")
         for response in responses:
             F_y, _, M_z = response.loads[:, -1]
-            print(f"  {response.tyre:17s} F_y(2 m) = {F_y:9.2f} N   M_z(2 m) = {M_z:8.3f} N m")
+            print(f"  {response.tyre:17s} F_y({DISTANCE:g} m) = {F_y:9.2f} N   "
+                  f"M_z({DISTANCE:g} m) = {M_z:8.3f} N m")
         for path in write_steps(responses, system, out):
             print(" ", path)
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1]) if len(sys.argv) > 1 else Path("shimmy-out"))
+    arguments = [a for a in sys.argv[1:] if a != "--quick"]
+    main(Path(arguments[0]) if arguments else Path("shimmy-out"))
