@@ -124,10 +124,10 @@ def plot_hopf_curve(curve: HopfCurve, stability_map: StabilityMap, system,
     for k, fold in enumerate(f for f in folds if len(f.points)):
         fx, fy = fold.points.T if x_first else fold.points.T[::-1]
         axis.plot(fx, fy, color="cyan", linewidth=3, marker=".", markeredgecolor="black",
-                  label=None if k else "folds of cycles by continuation (stable "
-                                       "straight running and shimmy between them and the "
-                                       "Hopf curve)")
-    axis.legend(loc="upper left", fontsize="small")
+                  label=None if k else "folds of cycles by continuation\n(bistable "
+                                       "between them and the Hopf curve: straight\nrunning "
+                                       "stable, shimmy after a large disturbance)")
+    axis.legend(loc="best", fontsize="small")
     law = getattr(system.tyre, "slip_law", "linear")
     axis.set_title(f"{system.name}\n{tyre_label(stability_map.tyre)} tyre, {law} slip law: "
                    "Hopf curve over the linear map (red: unstable, blue: stable)")
