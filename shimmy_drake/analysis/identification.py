@@ -23,6 +23,7 @@ from collections.abc import Sequence
 import numpy as np
 from scipy.optimize import least_squares
 
+from shimmy_drake.analysis.free_parameters import FreeParameter, SumConstraint
 from shimmy_drake.analysis.model_error import OBJECTIVE_FLOOR, OBJECTIVES
 from shimmy_drake.analysis.rig_response import OUTPUTS, RigLinearization
 from shimmy_drake.errors import ShimmyError
@@ -31,28 +32,8 @@ from shimmy_drake.parameters import System, field_of, value_of, with_values
 from shimmy_drake.rig import mounting_parameters
 from shimmy_drake.tyres import tyre_class
 
-# Table C.1: most parameters vary between 75 % and 125 % of their starting value.
-DEFAULT_BOUNDS = (0.75, 1.25)
 # A fitted factor this close to a bound (share of its range) is reported on it.
 _ON_BOUND = 1e-3
-
-
-@dataclasses.dataclass(frozen=True)
-class FreeParameter:
-    """One fitted factor on the starting values of ``keys`` (tied keys share it), within
-    [lower, upper] times the start."""
-
-    keys: tuple[str, ...]
-    lower: float = DEFAULT_BOUNDS[0]
-    upper: float = DEFAULT_BOUNDS[1]
-
-
-@dataclasses.dataclass(frozen=True)
-class SumConstraint:
-    """Eq. C.2: the values of ``keys`` sum to ``total`` (the starting sum when None)."""
-
-    keys: tuple[str, ...]
-    total: float | None = None
 
 
 @dataclasses.dataclass(frozen=True)

@@ -2,18 +2,16 @@
 speed, the suspension modes and critical speeds over a speed range, and a caster x yaw
 stiffness stability map, written as a Markdown report with PNG figures and CSV tables."""
 
+from __future__ import annotations
+
 import argparse
 import dataclasses
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import matplotlib.pyplot as plt
 import numpy as np
 
-from shimmy_drake.analysis.maps import StabilityMap, stability_map
-from shimmy_drake.analysis.modes import ModalAnalysis
-from shimmy_drake.analysis.sweep import CriticalSpeed, critical_speeds, modes_at, speed_sweep
-from shimmy_drake.analysis.tracking import ModeTracks
 from shimmy_drake.commands.common import (
     Command,
     check_grid,
@@ -24,14 +22,16 @@ from shimmy_drake.commands.common import (
     system_options,
     tyre_option,
 )
-from shimmy_drake.diagrams import build_front_axle
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.io.output import save_figure, write_csv, write_text
 from shimmy_drake.parameters import CasteredWheelSystem, System, axis_label
-from shimmy_drake.plots.linear import plot_mode_shapes, plot_root_locus
-from shimmy_drake.plots.maps import plot_max_real, plot_unstable_areas
-from shimmy_drake.plots.modes import plot_eigenvalues, plot_speed_sweep
 from shimmy_drake.tyres import tyre_label, tyre_names
+
+if TYPE_CHECKING:  # imported where used: the parser needs neither Drake nor matplotlib
+    from shimmy_drake.analysis.maps import StabilityMap
+    from shimmy_drake.analysis.modes import ModalAnalysis
+    from shimmy_drake.analysis.sweep import CriticalSpeed
+    from shimmy_drake.analysis.tracking import ModeTracks
 
 # Default speed range of the sweep [m/s] (issue 2: 1-40 m/s).
 DEFAULT_SPEEDS = np.linspace(1.0, 40.0, 79)
@@ -62,6 +62,13 @@ def analyze(system: System, out: Path, tyres: Sequence[str],
     """Run the analysis for each tyre model; returns the paths written under ``out``.
 
     The speeds are taken in ascending order whatever their order in ``speeds``."""
+    from shimmy_drake.analysis.maps import stability_map
+    from shimmy_drake.analysis.sweep import critical_speeds, modes_at, speed_sweep
+    from shimmy_drake.diagrams import build_front_axle
+    from shimmy_drake.plots.linear import plot_mode_shapes, plot_root_locus
+    from shimmy_drake.plots.maps import plot_max_real, plot_unstable_areas
+    from shimmy_drake.plots.modes import plot_eigenvalues, plot_speed_sweep
+
     speeds = np.sort(np.asarray(speeds, dtype=float))
     caster = ("axle.caster_deg", np.linspace(-20.0, 20.0, MAP_POINTS))
     yaw = ("axle.yaw_stiffness", np.linspace(0.0, 2.0 * system.axle.yaw_stiffness, MAP_POINTS))
@@ -120,6 +127,8 @@ def _critical_text(result: TyreResult, speeds: Sequence[float]) -> str:
 
 
 def _save(figure, path: Path) -> Path:
+    import matplotlib.pyplot as plt
+
     try:
         return save_figure(figure, path)
     finally:

@@ -3,20 +3,14 @@ response: thesis tables 3.2 and 3.4, with the model responses plotted over the m
 and ``shimmy-drake fit`` (the options that define a fit, and its files: the fitted system
 file, the table C.1 of the result, before/after plots over the measurement)."""
 
+from __future__ import annotations
+
 import argparse
 import dataclasses
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import matplotlib.pyplot as plt
-from pydrake.common.yaml import yaml_dump_typed
-
-from shimmy_drake.analysis.comparison import PLOT_POINTS, Comparison, model_responses
-from shimmy_drake.analysis.identification import (
-    DEFAULT_BOUNDS,
-    Fit,
-    FreeParameter,
-    SumConstraint,
-)
+from shimmy_drake.analysis.free_parameters import DEFAULT_BOUNDS, FreeParameter, SumConstraint
 from shimmy_drake.commands.common import (
     Command,
     emit,
@@ -26,11 +20,14 @@ from shimmy_drake.commands.common import (
     tyre_option,
 )
 from shimmy_drake.errors import ShimmyError
-from shimmy_drake.io.measurements import FrequencyMeasurement, StepMeasurement
 from shimmy_drake.io.output import save_figure, write_csv, write_text
 from shimmy_drake.parameters import System, load_system
-from shimmy_drake.plots.rig import plot_bode, plot_step_responses
 from shimmy_drake.tyres import tyre_names
+
+if TYPE_CHECKING:  # the fit, the comparison and the plots load scipy, Drake and matplotlib
+    from shimmy_drake.analysis.comparison import Comparison
+    from shimmy_drake.analysis.identification import Fit
+    from shimmy_drake.io.measurements import FrequencyMeasurement
 
 # Table C.1: the rigid ring parameters that appendix C optimizes (tied ones share a factor),
 # with their ranges [fraction of start]; the contact patch, C_Falpha, t_p, the turn slip
@@ -106,6 +103,8 @@ def fit_document(fit: Fit) -> dict:
 
 def fitted_yaml(fit: Fit, measured: list[FrequencyMeasurement]) -> str:
     """The fitted system file, headed by what was fitted to what."""
+    from pydrake.common.yaml import yaml_dump_typed
+
     system = dataclasses.replace(fit.fitted, name=f"{fit.start.name}, fitted")
     sources = ", ".join(str(m.path) for m in measured)
     objective = "eq. C.1" if fit.objective == "c1" else f"objective {fit.objective}"
@@ -120,6 +119,11 @@ def fitted_yaml(fit: Fit, measured: list[FrequencyMeasurement]) -> str:
 
 def write_fit(fit: Fit, measured: list[FrequencyMeasurement], out: Path) -> list[Path]:
     """fitted_<tyre>.yaml, fit_<tyre>.md and .csv, and fit_<tyre>_<km/h>kmh.png per speed."""
+    import matplotlib.pyplot as plt
+
+    from shimmy_drake.analysis.comparison import PLOT_POINTS, model_responses
+    from shimmy_drake.plots.rig import plot_bode
+
     stem = f"fit_{fit.tyre}"
     paths = [write_text(out / f"fitted_{fit.tyre}.yaml", fitted_yaml(fit, measured)),
              write_text(out / f"{stem}.md", fit.table() + "\n"),
@@ -139,8 +143,16 @@ def write_fit(fit: Fit, measured: list[FrequencyMeasurement], out: Path) -> list
             paths.append(save_figure(figure, out / name))
             plt.close(figure)
     return paths
+
+
 def write_comparison(comparison: Comparison, system: System, out: Path) -> list[Path]:
     """compare_<input>.csv (the errors), .md (the table) and the plots over the measurement."""
+    import matplotlib.pyplot as plt
+
+    from shimmy_drake.analysis.comparison import PLOT_POINTS, model_responses
+    from shimmy_drake.io.measurements import StepMeasurement
+    from shimmy_drake.plots.rig import plot_bode, plot_step_responses
+
     measured = comparison.measurement
     stem = f"compare_{measured.input}"
     paths = [write_csv(out / f"{stem}.csv", ["tyre", "output", "metric", "speed_m_s", "error"],
