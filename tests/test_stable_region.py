@@ -13,9 +13,16 @@ import pytest
 from closed_form import caster_where_moment_vanishes, characteristic_coefficients, r2, r3
 from conftest import symbols
 
-from shimmy_drake.analysis.maps import stability_map
+from shimmy_drake.analysis.maps import map_axes, stability_map
+from shimmy_drake.analysis.parallel import Workers
 from shimmy_drake.analysis.routh_hurwitz import characteristic_polynomial, hurwitz_stable
-from shimmy_drake.analysis.stable_region import stable_region
+from shimmy_drake.analysis.stable_region import (
+    _affine_axis,
+    _ends,
+    _flags,
+    _interpolated,
+    stable_region,
+)
 from shimmy_drake.analysis.state_space import StateMatrixGrid
 from shimmy_drake.analysis.sweep import parameter_sweep
 from shimmy_drake.cli import main
@@ -44,6 +51,56 @@ def test_characteristic_polynomial_is_the_thesis_quintic(system_name):
         size = max(abs(a) ** (1.0 / max(n, 1)) for n, a in enumerate(expected))
         assert np.allclose(got, expected, rtol=1e-9,
                            atol=1e-9 * size ** np.arange(6)), (j, i)
+
+
+@pytest.mark.parametrize("system_name", ["passenger_car", "truck"])
+def test_polynomials_interpolated_along_the_yaw_stiffness_are_the_thesis_quintic(system_name):
+    """The yaw stiffness multiplies one column of A, so the quintic is affine in it: the
+    polynomials combined from the two ends of the axis (no matrix of the points between)
+    are eq. 4.42-4.43 at every point."""
+    system = with_values(load_system(system_name), NO_OFFSETS)
+    model = build_front_axle(system)
+    yaw = ("axle.yaw_stiffness", np.linspace(0.0, 2.0 * r2(symbols(system)), 7))
+    axes = [("speed", np.array([system.speed])), yaw, CASTER]
+    pieces = StateMatrixGrid(model).pieces(axes)
+    shape = (1, 7, 41)
+    axis, entry = _affine_axis(pieces, shape)
+    assert axis == 1 and np.allclose(entry, yaw[1])  # C_s = diag(c_ay, c_apsi): c_apsi
+    ends = _ends(pieces, shape, 0, axis, entry)
+    c, bound = _interpolated(ends, np.arange(7))
+    # the ends' common scale: the larger of the two matrices' scales at each caster
+    _, _, scale = characteristic_polynomial(StateMatrixGrid(model).matrices(axes[1:]))
+    common = np.max(scale[[0, -1]], axis=0)
+    for j in range(7):
+        for i in range(41):
+            s = symbols(with_values(system, {CASTER[0]: CASTER[1][i], yaw[0]: yaw[1][j]}))
+            expected = characteristic_coefficients(s)
+            got = c[j, i] * common[i] ** np.arange(6)
+            size = max(abs(a) ** (1.0 / max(n, 1)) for n, a in enumerate(expected))
+            assert np.allclose(got, expected, rtol=1e-9,
+                               atol=1e-9 * size ** np.arange(6)), (j, i)
+            assert np.all(bound[j, i] >= 0.999 * np.abs(c[j, i]))  # a magnitude of terms
+
+
+@pytest.mark.parametrize("tyre", ["straight_tangent", "von_schlippe"])
+@pytest.mark.parametrize("swap", [False, True], ids=["yaw_stiffness_y", "yaw_stiffness_x"])
+def test_first_pass_flags_equal_the_eigenvalues_without_the_boundary_check(tyre, swap):
+    """The flags of the first pass (interpolated polynomials where the yaw stiffness is an
+    axis, the eigenvalues where uncertain) before any boundary point is checked again."""
+    model = build_front_axle(load_system("truck"), tyre)
+    yaw = ("axle.yaw_stiffness", np.linspace(0.0, 3.0 * model.system.axle.yaw_stiffness, 37))
+    x, y = (yaw, CASTER) if swap else (CASTER, yaw)
+    axes = map_axes(model, x, y, np.array([5.0, 25.0]))
+    grid = StateMatrixGrid(model)
+    pieces = grid.pieces(axes)
+    shape = tuple(len(values) for _, values in axes)
+    assert _affine_axis(pieces, shape)[0] == (2 if swap else 1)
+    expected = np.max(np.linalg.eigvals(grid.matrices(axes)).real, axis=-1) < 0.0
+    with Workers(1) as workers:
+        stable, decided = _flags(pieces, shape, True, workers)
+    assert 0 < expected.sum() < expected.size
+    assert np.array_equal(stable, expected)
+    assert decided.mean() < 0.25  # most flags by Routh-Hurwitz
 
 
 def _with_roots(rng, companion: bool) -> tuple[np.ndarray, bool]:

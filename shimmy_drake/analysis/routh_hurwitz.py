@@ -45,20 +45,35 @@ def characteristic_polynomial(A: np.ndarray) -> tuple[np.ndarray, np.ndarray, np
     scale = np.where(scale > 0.0, scale, 1.0)
     A = A / scale[..., None, None]
     absolute = np.abs(A).astype(np.float32)
-    c = np.empty(A.shape[:-2] + (n + 1,))
-    magnitude = np.empty(A.shape[:-2] + (n + 1,), np.float32)
+    batch = A.shape[:-2]
+    c = np.empty(batch + (n + 1,))
+    magnitude = np.empty(batch + (n + 1,), np.float32)
     c[..., 0] = magnitude[..., 0] = 1.0
-    diagonal = np.arange(n)
-    AM = np.zeros_like(A)
-    AM_magnitude = np.zeros_like(absolute)
-    for k in range(1, n + 1):
+    # M_1 = I, so A M_1 = A; the last step needs only the trace of A M_n, not the product:
+    # n - 2 products a matrix (and as many on the magnitudes). C order for _diagonal.
+    AM, AM_magnitude = np.array(A, order="C"), np.array(absolute, order="C")
+    c[..., 1] = -_diagonal(AM).sum(axis=-1)
+    magnitude[..., 1] = _diagonal(AM_magnitude).sum(axis=-1)
+    for k in range(2, n + 1):
         M, M_magnitude = AM, AM_magnitude
-        M[..., diagonal, diagonal] += c[..., k - 1, None]
-        M_magnitude[..., diagonal, diagonal] += magnitude[..., k - 1, None]
-        AM, AM_magnitude = A @ M, absolute @ M_magnitude
-        c[..., k] = -np.trace(AM, axis1=-2, axis2=-1) / k
-        magnitude[..., k] = np.trace(AM_magnitude, axis1=-2, axis2=-1) / k
+        _diagonal(M)[...] += c[..., k - 1, None]
+        _diagonal(M_magnitude)[...] += magnitude[..., k - 1, None]
+        if k < n:
+            AM, AM_magnitude = A @ M, absolute @ M_magnitude
+            c[..., k] = -_diagonal(AM).sum(axis=-1) / k
+            magnitude[..., k] = _diagonal(AM_magnitude).sum(axis=-1) / k
+        else:  # tr(A M_n) = sum_ij A_ij (M_n)_ji
+            c[..., k] = -np.einsum("...ij,...ji->...", A, M) / k
+            magnitude[..., k] = np.einsum("...ij,...ji->...", absolute, M_magnitude) / k
     return c, magnitude.astype(float), scale
+
+
+def _diagonal(matrices: np.ndarray) -> np.ndarray:
+    """A writable view of the diagonals of a C-contiguous stack of square matrices."""
+    n = matrices.shape[-1]
+    if not matrices.flags.c_contiguous:  # reshape would copy, and the writes be lost
+        raise ValueError("_diagonal: the stack must be C-contiguous")
+    return matrices.reshape(matrices.shape[:-2] + (n * n,))[..., ::n + 1]
 
 
 def hurwitz_stable(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -66,6 +81,13 @@ def hurwitz_stable(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     negative real part, by the Routh-Hurwitz criterion; ``certain``: no first-column entry
     of the Routh array is within rounding of zero (elsewhere use the eigenvalues)."""
     c, bound, _ = characteristic_polynomial(A)
+    return routh_stable(c, bound)
+
+
+def routh_stable(c: np.ndarray, bound: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(stable, certain) of polynomials c_0 s^n + ... + c_n (c_0 > 0), stacked along the
+    last axis, whose coefficients carry a rounding of about n u ``bound``: the Routh array's
+    first column, each entry compared with the rounding it carries."""
     n = c.shape[-1] - 1
     margin = _SAFETY * n * np.finfo(float).eps
     width = n // 2 + 1
@@ -74,7 +96,7 @@ def hurwitz_stable(A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     stable = np.ones(c.shape[:-1], bool)
     certain = np.ones(c.shape[:-1], bool)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for k in range(1, n + 1):  # rows 1..n of the array; row 0 starts with c_0 = 1
+        for k in range(1, n + 1):  # rows 1..n of the array; row 0 starts with c_0
             first, first_bound = rows[-1][..., 0], bounds[-1][..., 0]
             certain &= np.isfinite(first) & (np.abs(first) > margin * first_bound)
             stable &= first > 0.0

@@ -7,6 +7,11 @@ its boundary refined by bisection on the eigenvalues of the boundary cells only.
    Above that size it does not pay (the Faddeev-LeVerrier recursion costs n matrix products
    a matrix, O(n^4), and its rounding bound leaves most points of the 20-state rigid ring
    uncertain): there the flags are the eigenvalues' (``numpy.linalg.eigvals``).
+   Where one axis changes a single spring or damper (one entry of C_s or K: one column of
+   A), the characteristic polynomial is affine in that entry, and only the two ends of each
+   line of the grid along it go through the recursion; the points between are their exact
+   affine combination (for the straight tangent caster x yaw stiffness map of 201^2 the
+   first pass then costs about a tenth of its eigenvalues, the pieces from Drake included).
 2. Check: every point with a neighbour of the other flag, and the grid's corners, are
    decided again by the eigenvalues, until no flag changes; so a wrong flag could only
    survive inside a region of wrong flags without any boundary to the right ones.
@@ -24,7 +29,11 @@ import numpy as np
 
 from shimmy_drake.analysis.maps import block_pieces, map_axes
 from shimmy_drake.analysis.parallel import Workers
-from shimmy_drake.analysis.routh_hurwitz import hurwitz_stable
+from shimmy_drake.analysis.routh_hurwitz import (
+    characteristic_polynomial,
+    hurwitz_stable,
+    routh_stable,
+)
 from shimmy_drake.analysis.state_space import StateMatrixGrid, assemble, pieces_of
 from shimmy_drake.diagrams import FrontAxleModel
 from shimmy_drake.parameters import with_values
@@ -110,8 +119,15 @@ def _flags(pieces: dict, shape: tuple, by_hurwitz: bool, workers: Workers
     which of them the eigenvalues decided."""
     stable = np.zeros(shape, bool)
     decided = np.zeros(shape, bool)
+    affine = _affine_axis(pieces, shape) if by_hurwitz else None
 
-    def part(s: int, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def part(s: int, ends: tuple | None, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        if ends is not None:
+            flags, certain = routh_stable(*_interpolated(ends, rows))
+            index = np.argwhere(~certain)
+            index = np.column_stack([np.full(len(index), s), rows[index[:, 0]], index[:, 1]])
+            flags[~certain] = _stable_by_eigenvalues(_at(pieces, index))
+            return flags, ~certain
         block = assemble(block_pieces(pieces, s, rows))
         A = np.broadcast_to(block, (rows.size, shape[2]) + block.shape[-2:])
         if not by_hurwitz:
@@ -123,12 +139,79 @@ def _flags(pieces: dict, shape: tuple, by_hurwitz: bool, workers: Workers
 
     rows_per_block = workers.count * max(1, _BLOCK // shape[2])
     for s in range(shape[0]):
+        ends = None if affine is None else _ends(pieces, shape, s, *affine)
         for start in range(0, shape[1], rows_per_block):
             rows = np.arange(start, min(start + rows_per_block, shape[1]))
             flags, by_eigenvalues = (np.concatenate(c) for c in zip(
-                *workers.over(functools.partial(part, s), rows), strict=True))
+                *workers.over(functools.partial(part, s, ends), rows), strict=True))
             stable[s, rows], decided[s, rows] = flags, by_eigenvalues
     return stable, decided
+
+
+def _affine_axis(pieces: dict, shape: tuple) -> tuple[int, np.ndarray] | None:
+    """The grid axis (1: y, 2: x) along which only one entry e of the springs' C_s or K
+    changes, and e along it; None without one.
+
+    That entry multiplies one column of A (the spring's -M^-1 column), and the determinant
+    is linear in each column: det(s I - A) is affine in e. Its coefficients at every e
+    follow exactly from those at the smallest and the largest e (:func:`_ends`): the
+    Faddeev-LeVerrier recursion runs on two matrices per line of the grid, not on every
+    point."""
+    for axis in (1, 2):
+        if shape[axis] < 3 or any(a.shape[axis] > 1 for name in ("body", "tyre")
+                                  for a in pieces[name]):
+            continue
+        springs = pieces["springs"]
+        if any(a.shape[other] > 1 for a in springs for other in range(3) if other != axis):
+            continue
+        if not any(a.shape[axis] > 1 for a in springs):
+            continue
+        changing = []
+        for a in springs:
+            along = a.reshape((a.shape[axis],) + a.shape[3:])
+            changing += [along[(slice(None), *entry)]
+                         for entry in np.argwhere(np.any(along != along[:1], axis=0))]
+        if len(changing) == 1:
+            return axis, changing[0]
+    return None
+
+
+def _ends(pieces: dict, shape: tuple, s: int, axis: int, entry: np.ndarray) -> tuple:
+    """The characteristic polynomials at the smallest and the largest spring entry along
+    ``axis`` for every line of the grid at speed ``s`` (the other axis), each scaled to the
+    larger of the two matrices' scales so that they combine; their rounding magnitudes
+    alike; and the position of each point between the two, 0-1 along ``axis``."""
+    low, high = int(np.argmin(entry)), int(np.argmax(entry))
+    other = 3 - axis
+    lines = np.arange(shape[other])
+    index = np.zeros((2 * shape[other], 3), int)
+    index[:, 0] = s
+    index[:, other] = np.concatenate([lines, lines])
+    index[:, axis] = np.repeat([low, high], shape[other])
+    c, bound, scale = characteristic_polynomial(_at(pieces, index))
+    common = np.maximum(scale[:shape[other]], scale[shape[other]:])
+    powers = np.arange(c.shape[-1])
+    ratio = (scale / np.concatenate([common, common]))[:, None] ** powers
+    c, bound = c * ratio, bound * ratio
+    position = (entry - entry[low]) / (entry[high] - entry[low])
+    return axis, c[:shape[other]], c[shape[other]:], bound[:shape[other]], \
+        bound[shape[other]:], position
+
+
+def _interpolated(ends: tuple, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The polynomials and their rounding magnitudes at grid rows ``rows`` (every x), as
+    (rows, x, n + 1): the affine combination of the two ends (exact for the polynomials; the
+    rounding of the ends combined alike, and the combination's own, a few units of the
+    magnitude, is inside the factor :data:`~.routh_hurwitz._SAFETY`)."""
+    axis, c_low, c_high, b_low, b_high, position = ends
+    if axis == 1:  # along y: one position per row, the ends per x
+        t = position[rows][:, None, None]
+        c_low, c_high, b_low, b_high = (a[None] for a in (c_low, c_high, b_low, b_high))
+    else:  # along x: the ends per row, one position per x
+        t = position[None, :, None]
+        c_low, c_high, b_low, b_high = (a[rows][:, None] for a in (c_low, c_high, b_low,
+                                                                   b_high))
+    return (1.0 - t) * c_low + t * c_high, (1.0 - t) * b_low + t * b_high
 
 
 def _differs(stable: np.ndarray) -> np.ndarray:
