@@ -70,7 +70,7 @@ class StateMatrixGrid:
     def body(self, system: System) -> tuple[np.ndarray, np.ndarray]:
         """M (n_q x n_q) and J (3 x n_q) of the plant with the parameters of ``system``."""
         axle = self.model.axle
-        axle.configure(self._plant_context, system, self.model.tyre.rigid_wheel)
+        axle.configure_body(self._plant_context, system, self.model.tyre.rigid_wheel)
         plant = axle.plant
         M = plant.CalcMassMatrix(self._plant_context)
         jacobian = plant.CalcJacobianSpatialVelocity(

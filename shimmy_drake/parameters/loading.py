@@ -157,20 +157,30 @@ def value_of(system: Any, key: str) -> Any:
 
 def field_of(key: str, source: str, schema: type = System) -> dataclasses.Field:
     """The dataclass field of a dotted key; an error lists the keys when it is unknown."""
+    found = _field_lookup(key, schema)
+    if found == "unknown":
+        raise ParameterError(source, key, None, "unknown key",
+                             detail=f"unknown key '{key}'; known keys: "
+                                    f"{', '.join(parameter_keys(schema))}")
+    if found == "section":
+        raise ParameterError(source, key, None, "a section",
+                             detail=f"key '{key}' is a section; name one of its keys")
+    return found
+
+
+@functools.lru_cache(maxsize=1024)
+def _field_lookup(key: str, schema: type) -> dataclasses.Field | str:
+    """The field of ``key`` in ``schema``, or "unknown" or "section"; once per key (maps and
+    sweeps set the same keys at every point)."""
     cls: Any = schema
     parameter = None
     for part in key.split("."):
         fields = {f.name: f for f in dataclasses.fields(cls)} if cls else {}
         if part not in fields:
-            raise ParameterError(source, key, None, "unknown key",
-                                 detail=f"unknown key '{key}'; known keys: "
-                                        f"{', '.join(parameter_keys(schema))}")
+            return "unknown"
         parameter = fields[part]
         cls = _section_type(cls, part)
-    if cls is not None:
-        raise ParameterError(source, key, None, "a section",
-                             detail=f"key '{key}' is a section; name one of its keys")
-    return parameter
+    return "section" if cls is not None else parameter
 
 
 def _section_type(cls: type, name: str) -> type | None:

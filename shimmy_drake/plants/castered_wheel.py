@@ -67,12 +67,17 @@ class CasteredWheel:
 
     def configure(self, context: Context, system: CasteredWheelSystem, rigid_wheel: bool) -> None:
         """Write the machine's parameters into the plant's Context."""
+        self.configure_body(context, system, rigid_wheel)
+        if self.force_elements:
+            self.pivot.SetDampingVector(context, [system.machine.pivot_damping])
+
+    def configure_body(self, context: Context, system: CasteredWheelSystem,
+                       rigid_wheel: bool) -> None:
+        """Only what the mass matrix and the Jacobian depend on: inertia and trail."""
         machine = system.machine
         self.wheel.SetSpatialInertiaInBodyFrame(context, machine_spatial_inertia(machine))
         self.pivot_on_wheel.SetPoseInParentFrame(
             context, RigidTransform([machine.trail, 0.0, 0.0]))
-        if self.force_elements:
-            self.pivot.SetDampingVector(context, [machine.pivot_damping])
 
 
 def add_castered_wheel(builder: DiagramBuilder, system: CasteredWheelSystem,

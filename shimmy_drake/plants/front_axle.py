@@ -24,6 +24,7 @@ Gravity is off: the thesis neglects the vertical load moment of eq. 4.2.
 """
 
 import dataclasses
+import functools
 
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
@@ -80,6 +81,13 @@ def steered_spatial_inertia(body: SteeredBody) -> SpatialInertia:
     return SpatialInertia.MakeFromCentralInertia(body.mass, p_cg, RotationalInertia(i_x, i_y, i_z))
 
 
+@functools.lru_cache(maxsize=64)
+def _cached_spatial_inertia(body: SteeredBody) -> SpatialInertia:
+    """:func:`steered_spatial_inertia`, once per steered body (a map over the caster or the
+    axle's keys sets the same body at every point); Drake copies it into the Context."""
+    return steered_spatial_inertia(body)
+
+
 def steering_axis_pose(axle: Axle) -> RigidTransform:
     """Pose of the steering-axis frame (z along the axis) in the axle and wheel frames.
 
@@ -132,13 +140,23 @@ class FrontAxle:
         return (np.diag([axle.lateral_stiffness, yaw_stiffness]),
                 np.diag([axle.lateral_damping, axle.yaw_damping + friction]))
 
-    def set_parameters(self, context: Context, axle: Axle, body: SteeredBody) -> None:
-        """Write axle and steered-body parameters into the plant's Context."""
+    def configure_body(self, context: Context, system, rigid_wheel: bool) -> None:
+        """Only what the mass matrix and the rim's Jacobian depend on (masses, inertia, the
+        steering axis): :class:`~shimmy_drake.analysis.state_space.StateMatrixGrid` reads
+        the springs from the parameters."""
+        self.set_body(context, system.axle, steered_body(system, include_belt=rigid_wheel))
+
+    def set_body(self, context: Context, axle: Axle, body: SteeredBody) -> None:
+        """Write the masses, the steered body's inertia and the steering axis's pose."""
         self.axle.SetMass(context, axle.mass)
-        self.wheel.SetSpatialInertiaInBodyFrame(context, steered_spatial_inertia(body))
+        self.wheel.SetSpatialInertiaInBodyFrame(context, _cached_spatial_inertia(body))
         pose = steering_axis_pose(axle)
         self.axis_on_axle.SetPoseInParentFrame(context, pose)
         self.axis_on_wheel.SetPoseInParentFrame(context, pose)
+
+    def set_parameters(self, context: Context, axle: Axle, body: SteeredBody) -> None:
+        """Write axle and steered-body parameters into the plant's Context."""
+        self.set_body(context, axle, body)
         if self.steering_spring is None:  # built without force elements
             return
         self.steering_spring.SetStiffness(context, axle.yaw_stiffness)
