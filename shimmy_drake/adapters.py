@@ -20,7 +20,10 @@ from pydrake.symbolic import Expression, atan2, if_then_else
 from pydrake.systems.framework import BasicVector_, LeafSystem_
 from pydrake.systems.scalar_conversion import TemplateSystem
 
+from shimmy_drake.plants.drake_templates import faster_template_scopes
 from shimmy_drake.tyres.interface import RIM_FORCE, RIM_MOTION
+
+faster_template_scopes()  # before any TemplateSystem is defined or instantiated
 
 
 @TemplateSystem.define("RimMotionSensor_")

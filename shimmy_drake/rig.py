@@ -26,7 +26,10 @@ from pydrake.systems.scalar_conversion import TemplateSystem
 from shimmy_drake.io.rig_inputs import check_input
 from shimmy_drake.parameters import System
 from shimmy_drake.parameters.derived import steered_body
+from shimmy_drake.plants.drake_templates import faster_template_scopes
 from shimmy_drake.tyres import tyre_class
+
+faster_template_scopes()  # before any TemplateSystem is defined or instantiated
 
 
 def input_displacement(name: str, s, speed: float) -> tuple:

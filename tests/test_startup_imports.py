@@ -57,3 +57,32 @@ def test_the_probe_sees_a_heavy_import():
     (the fit identification imports scipy's optimizer and, through the rig, Drake)."""
     found = _probe("modes", preamble="import shimmy_drake.analysis.identification")
     assert {"pydrake", "scipy"} <= set(found["built"])
+
+
+def _both_lookups():
+    """Drake's stack inspection and the fast lookup, called from the same frame."""
+    from shimmy_drake.plants import drake_templates
+
+    return drake_templates._DRAKE(), drake_templates._module_of_frame()
+
+
+def test_the_fast_template_scope_is_the_module_drake_finds():
+    """``faster_template_scopes`` replaces Drake's stack inspection by the caller's module:
+    the same module for a function's caller, installed once a tyre module is imported, and
+    the templates and their scalar instantiations land in the modules Drake would use."""
+    from pydrake.autodiffutils import AutoDiffXd
+    from pydrake.common import cpp_template
+    from pydrake.systems import scalar_conversion
+
+    import shimmy_drake.adapters as adapters
+    from shimmy_drake.plants import drake_templates
+
+    drake, fast = _both_lookups()
+    assert drake is fast is sys.modules[__name__]
+    for module in (cpp_template, scalar_conversion):
+        assert module._get_module_from_stack is drake_templates._module_of_frame
+    sensor = adapters.RimMotionSensor_[AutoDiffXd]
+    assert sensor.__module__ == "shimmy_drake.adapters"
+    assert getattr(adapters, sensor.__name__) is sensor  # as Drake registers it
+    assert adapters.RimMotionSensor_._scope is adapters
+    assert sensor.ToScalarType._scope is scalar_conversion  # the caller's caller of Drake's

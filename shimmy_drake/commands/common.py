@@ -15,12 +15,12 @@ writes anything (so that a refused command leaves no file behind):
 """
 
 import argparse
-import dataclasses
 import math
 import os
+import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 from shimmy_drake.errors import OptionError, ShimmyError
 
@@ -135,9 +135,9 @@ def on_interrupt(note: Callable[[Sequence[str]], str | None]) -> None:
 
 def start_run() -> None:
     """Forget the files and notes of an earlier command run in this process."""
-    from shimmy_drake.io.output import WRITTEN
-
-    WRITTEN.clear()
+    output = sys.modules.get("shimmy_drake.io.output")  # not imported: nothing written yet
+    if output is not None:
+        output.WRITTEN.clear()
     _INTERRUPT_NOTES.clear()
 
 
@@ -151,9 +151,11 @@ def interrupted(argv: Sequence[str]) -> str:
     return "interrupted (Ctrl-C); " + "; ".join(parts)
 
 
-@dataclasses.dataclass(frozen=True)
-class Command:
-    """One subcommand: its options (``arguments(parser)``) and its body (``run(args)``)."""
+class Command(NamedTuple):
+    """One subcommand: its options (``arguments(parser)``) and its body (``run(args)``).
+
+    A named tuple, not a dataclass: ``dataclasses`` imports ``inspect``, tens of
+    milliseconds that ``shimmy-drake --help`` would spend for nothing."""
 
     arguments: Callable[[argparse.ArgumentParser], None]
     run: Callable[[argparse.Namespace], int]

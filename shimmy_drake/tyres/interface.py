@@ -23,7 +23,10 @@ from pydrake.systems.framework import BasicVector_, LeafSystem_, ValueProducer
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.parameters import System
 from shimmy_drake.parameters.derived import relaxation_length
+from shimmy_drake.plants.drake_templates import faster_template_scopes
 from shimmy_drake.tyres.slip_laws import SlipLaw
+
+faster_template_scopes()  # before any TemplateSystem is defined or instantiated
 
 RIM_MOTION = ("y_r", "psi_r", "gamma_r", "dy_r", "dpsi_r", "dgamma_r")
 RIM_FORCE = ("F_y", "M_x", "M_z")
