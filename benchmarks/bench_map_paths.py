@@ -74,6 +74,13 @@ def main() -> None:
           f"thread {one:.3f} s ({one / eig_floor:.2f}x floor)")
     print(f"threads: {available_cores()} cores {every:.3f} s, speed-up {one / every:.2f}x "
           "(target >= 1.7 on 2 cores)")
+    axes3 = [("speed", np.array([system.speed])), y, x]
+    pieces = best(lambda: StateMatrixGrid(model).pieces(axes3), args.repeat)
+    cores = available_cores()
+    bound = one / (pieces + (one - pieces) / cores)
+    print(f"  serial part: the state-matrix pieces from Drake {pieces:.3f} s "
+          f"({pieces / one:.0%} of one thread): at most {bound:.2f}x on {cores} cores "
+          "(Amdahl)")
     print(f"JSON: dumps {json_time:.3f} s, {json_time / eig_floor:.2f}x floor")
     eigvals_time, kernel_time = kernel(model, x, y, args.repeat)
     print(f"Routh-Hurwitz kernel alone (no pieces, no boundary check): {kernel_time:.3f} s = "
