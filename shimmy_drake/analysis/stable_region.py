@@ -10,8 +10,9 @@ its boundary refined by bisection on the eigenvalues of the boundary cells only.
    Where one axis changes a single spring or damper (one entry of C_s or K: one column of
    A), the characteristic polynomial is affine in that entry, and only the two ends of each
    line of the grid along it go through the recursion; the points between are their exact
-   affine combination (for the straight tangent caster x yaw stiffness map of 201^2 the
-   first pass then costs about a tenth of its eigenvalues, the pieces from Drake included).
+   affine combination (the caster x yaw stiffness maps of 201^2 then cost 0.16x
+   (straight tangent) and 0.11x (Von Schlippe) their eigenvalues, everything included:
+   ``benchmarks/bench_map_paths.py``, one run at load average 4 on 2 cores).
 2. Check: every point with a neighbour of the other flag, and the grid's corners, are
    decided again by the eigenvalues, until no flag changes; so a wrong flag could only
    survive inside a region of wrong flags without any boundary to the right ones.
