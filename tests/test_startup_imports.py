@@ -22,11 +22,11 @@ _PROBE = """
 import contextlib, io, json, sys
 {preamble}
 from shimmy_drake import cli
-command = sys.argv[1]
-parser = cli.build_parser([command])
+argv = sys.argv[1:]  # [COMMAND], or [] for shimmy-drake --help
+parser = cli.build_parser(argv)
 built = sorted(m for m in {heavy} if m in sys.modules)
 with contextlib.redirect_stdout(io.StringIO()) as text:
-    code = cli.main([command, "--help"])
+    code = cli.main([*argv, "--help"])
 print(json.dumps({{"built": built, "code": code, "help": text.getvalue(),
                   "after_help": sorted(m for m in {heavy} if m in sys.modules)}}))
 """
@@ -36,7 +36,7 @@ def _probe(command: str, preamble: str = "") -> dict:
     environment = dict(os.environ, PYTHONPATH=f"{ROOT}{os.pathsep}"
                        f"{os.environ.get('PYTHONPATH', '')}")
     code = _PROBE.format(heavy=HEAVY, preamble=preamble)
-    done = subprocess.run([sys.executable, "-c", code, command], capture_output=True,
+    done = subprocess.run([sys.executable, "-c", code, *command.split()], capture_output=True,
                           text=True, check=True, env=environment, cwd=ROOT)
     return json.loads(done.stdout.strip().splitlines()[-1])
 
@@ -50,6 +50,13 @@ def test_building_a_commands_parser_and_its_help_import_no_heavy_module(command)
     assert "--" in found["help"].split("options:", 1)[-1]
     assert found["built"] == [], f"building the {command} parser imported {found['built']}"
     assert found["after_help"] == [], f"{command} --help imported {found['after_help']}"
+
+
+def test_the_top_level_help_imports_no_heavy_module():
+    found = _probe("")
+    assert found["code"] == 0
+    assert all(name in found["help"] for name in COMMANDS)  # every command listed
+    assert found["built"] == found["after_help"] == []
 
 
 def test_the_probe_sees_a_heavy_import():
