@@ -8,7 +8,10 @@ For the passenger car's straight tangent caster x yaw stiffness map, in this pro
   (target <= 2x; before issue 20 the CSV loop was O(N^2): 65x at 1001^2);
 - JSON: ``dumps(map.document())`` against the eigenvalue floor (``numpy.linalg.eigvals``
   on the stack of the size^2 matrices, one thread);
-- threads: the map on every available core against one thread (target >= 1.7x on 2 cores);
+- threads: the map on every available core against one thread (target >= 1.7x on 2 cores),
+  with its serial part (the state-matrix pieces from Drake, which hold the GIL) and the
+  bound that part sets (Amdahl), and the ceiling of the run: ``eigvals`` alone on the same
+  stack split over the same threads (below 2 when other processes take a core);
 - stable-only: the Routh-Hurwitz kernel alone against eigvals on the same stack, and the
   whole ``stable_region`` (the state matrices' pieces from Drake, the kernel, the
   eigenvalues next to the boundary) on one thread against the floor (target <= 0.3x for
@@ -30,7 +33,7 @@ from timing import best, best_each  # noqa: E402
 
 from shimmy_drake import build_front_axle, load_system  # noqa: E402
 from shimmy_drake.analysis.maps import stability_map  # noqa: E402
-from shimmy_drake.analysis.parallel import available_cores  # noqa: E402
+from shimmy_drake.analysis.parallel import Workers, available_cores  # noqa: E402
 from shimmy_drake.analysis.routh_hurwitz import hurwitz_stable  # noqa: E402
 from shimmy_drake.analysis.stable_region import stable_region  # noqa: E402
 from shimmy_drake.analysis.state_space import StateMatrixGrid  # noqa: E402
@@ -74,6 +77,12 @@ def main() -> None:
           f"thread {one:.3f} s ({one / eig_floor:.2f}x floor)")
     print(f"threads: {available_cores()} cores {every:.3f} s, speed-up {one / every:.2f}x "
           "(target >= 1.7 on 2 cores)")
+    matrices = StateMatrixGrid(model).matrices([y, x])
+    with Workers() as workers:
+        alone = best_each([lambda: np.linalg.eigvals(matrices),
+                           lambda: workers.over(np.linalg.eigvals, matrices)], args.repeat)
+    print(f"  ceiling: eigvals alone split over {workers.count} threads "
+          f"{alone[0] / alone[1]:.2f}x (what the machine gives this run)")
     axes3 = [("speed", np.array([system.speed])), y, x]
     pieces = best(lambda: StateMatrixGrid(model).pieces(axes3), args.repeat)
     cores = available_cores()
