@@ -141,9 +141,15 @@ def with_values(system: Any, values: dict[str, Any], source: str = "<python>") -
 
 
 def _replace(node: Any, path: list[str], value: Any) -> Any:
+    """A copy of ``node`` with the field at ``path`` set: a shallow copy per level, as
+    ``dataclasses.replace`` gives for these schemas (plain dataclasses, no ``__post_init__``,
+    no derived fields) at a fifth of its cost, which a map pays at every grid value."""
     head, *rest = path
     new = value if not rest else _replace(getattr(node, head), rest, value)
-    return dataclasses.replace(node, **{head: new})
+    copied = object.__new__(type(node))
+    copied.__dict__.update(node.__dict__)
+    copied.__dict__[head] = new
+    return copied
 
 
 def value_of(system: Any, key: str) -> Any:
@@ -157,20 +163,30 @@ def value_of(system: Any, key: str) -> Any:
 
 def field_of(key: str, source: str, schema: type = System) -> dataclasses.Field:
     """The dataclass field of a dotted key; an error lists the keys when it is unknown."""
+    found = _field_lookup(key, schema)
+    if found == "unknown":
+        raise ParameterError(source, key, None, "unknown key",
+                             detail=f"unknown key '{key}'; known keys: "
+                                    f"{', '.join(parameter_keys(schema))}")
+    if found == "section":
+        raise ParameterError(source, key, None, "a section",
+                             detail=f"key '{key}' is a section; name one of its keys")
+    return found
+
+
+@functools.lru_cache(maxsize=1024)
+def _field_lookup(key: str, schema: type) -> dataclasses.Field | str:
+    """The field of ``key`` in ``schema``, or "unknown" or "section"; once per key (maps and
+    sweeps set the same keys at every point)."""
     cls: Any = schema
     parameter = None
     for part in key.split("."):
         fields = {f.name: f for f in dataclasses.fields(cls)} if cls else {}
         if part not in fields:
-            raise ParameterError(source, key, None, "unknown key",
-                                 detail=f"unknown key '{key}'; known keys: "
-                                        f"{', '.join(parameter_keys(schema))}")
+            return "unknown"
         parameter = fields[part]
         cls = _section_type(cls, part)
-    if cls is not None:
-        raise ParameterError(source, key, None, "a section",
-                             detail=f"key '{key}' is a section; name one of its keys")
-    return parameter
+    return "section" if cls is not None else parameter
 
 
 def _section_type(cls: type, name: str) -> type | None:
