@@ -119,7 +119,7 @@ def stability_map(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str
         on_row(int(state.done.sum()))  # the rows resumed from the partial file
     last_save = time.perf_counter()
     workers = Workers(threads)
-    rows_per_block = workers.count * max(1, _BLOCK // shape[2])
+    rows_per_part = max(1, _BLOCK // shape[2])
 
     def summary(s: int, rows: np.ndarray) -> tuple[np.ndarray, ...]:
         block = assemble(block_pieces(pieces, s, rows))
@@ -127,15 +127,13 @@ def stability_map(model: FrontAxleModel, x: tuple[str, np.ndarray], y: tuple[str
 
     try:
         for s in range(shape[0]):
-            for start in range(0, shape[1], rows_per_block):
-                todo = np.flatnonzero(~state.done[s, start:start + rows_per_block]) + start
-                if todo.size == 0:
-                    continue
-                parts = workers.over(functools.partial(summary, s), todo)
-                (state.max_real[s, todo], state.monotonic[s, todo],
-                 state.amplitude_ratio[s, todo], state.frequency_hz[s, todo]) = (
-                    np.concatenate(column) for column in zip(*parts, strict=True))
-                for j in todo:
+            todo = np.flatnonzero(~state.done[s])
+            parts = [todo[k:k + rows_per_part] for k in range(0, todo.size, rows_per_part)]
+            for rows, part in zip(parts, workers.each(functools.partial(summary, s), parts),
+                                  strict=True):
+                (state.max_real[s, rows], state.monotonic[s, rows],
+                 state.amplitude_ratio[s, rows], state.frequency_hz[s, rows]) = part
+                for j in rows:
                     state.done[s, j] = True
                     if on_row is not None:
                         on_row(1)

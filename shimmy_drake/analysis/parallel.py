@@ -6,7 +6,7 @@ each matrix's result does not depend on the part it is computed in.
 """
 
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
@@ -37,10 +37,17 @@ class Workers:
             return [function(part) for part in parts]
         return list(self._pool.map(function, parts))
 
+    def each(self, function: Callable[[Any], Any], items: Sequence) -> Iterator:
+        """``function`` of each item, in order, as the results come: every thread busy until
+        the last item (no wait for the slowest part of a block)."""
+        if self._pool is None:
+            return (function(item) for item in items)
+        return self._pool.map(function, items)
+
     def close(self) -> None:
-        """Stop the threads."""
+        """Stop the threads (items not yet started are dropped)."""
         if self._pool is not None:
-            self._pool.shutdown()
+            self._pool.shutdown(cancel_futures=True)
 
     def __enter__(self) -> "Workers":
         return self

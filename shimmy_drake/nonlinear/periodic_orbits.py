@@ -26,9 +26,10 @@ from shimmy_drake.nonlinear.vector_field import VectorField
 # Tolerances of the orbit (relative, absolute in state units) and of the variational
 # equations, whose product only feeds Newton's matrix and the multipliers.
 ORBIT_RTOL, ORBIT_ATOL = 1e-10, 1e-13
-# (At 1e-7 the trivial multiplier of a truck cycle near its Hopf point, whose other
-# multiplier is 0.99998, is off by 9e-7, at 1e-9 by 2e-8.)
-VARIATIONAL_RTOL, VARIATIONAL_ATOL = 1e-9, 1e-12
+# (The trivial multiplier of a truck cycle near its Hopf point, whose other multiplier is
+# 0.99998, is off by 9e-7 at 1e-7, 1.5e-7 at 1e-8, 2e-8 at 1e-9; the rigid ring's
+# stability-bound steps make 1e-9 cost 1.4x 1e-8.)
+VARIATIONAL_RTOL, VARIATIONAL_ATOL = 1e-8, 1e-11
 # Samples of the orbit for the amplitudes (per period).
 _SAMPLES = 256
 
