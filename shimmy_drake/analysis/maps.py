@@ -31,9 +31,9 @@ _BLOCK = 4096
 
 
 @dataclasses.dataclass(frozen=True)
-class StabilityMap:
-    """Largest real part [1/s] over (speed, y, x); ``monotonic`` marks points whose least
-    stable eigenvalue is real and positive (the wheel steers away without vibrating)."""
+class MapGrid:
+    """What every map of a model is drawn over: tyre, system, the x and y keys with their
+    values, and the speeds [m/s] (the system's speed when speed is an axis)."""
 
     tyre: str
     system_name: str
@@ -41,7 +41,14 @@ class StabilityMap:
     x_values: np.ndarray
     y_key: str
     y_values: np.ndarray
-    speeds: np.ndarray  # [m/s]; the system's speed when speed is an axis
+    speeds: np.ndarray
+
+
+@dataclasses.dataclass(frozen=True)
+class StabilityMap(MapGrid):
+    """Largest real part [1/s] over (speed, y, x); ``monotonic`` marks points whose least
+    stable eigenvalue is real and positive (the wheel steers away without vibrating)."""
+
     max_real: np.ndarray  # (speeds, y, x)
     monotonic: np.ndarray  # (speeds, y, x) bool
     # The least damped oscillatory ("prominent") root: ratio of successive peaks

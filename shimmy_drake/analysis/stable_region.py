@@ -28,7 +28,7 @@ import math
 
 import numpy as np
 
-from shimmy_drake.analysis.maps import block_pieces, map_axes
+from shimmy_drake.analysis.maps import MapGrid, block_pieces, map_axes
 from shimmy_drake.analysis.parallel import Workers
 from shimmy_drake.analysis.routh_hurwitz import (
     characteristic_polynomial,
@@ -50,18 +50,11 @@ _ALONG = {"y": (0, 1, 0), "x": (0, 0, 1)}
 
 
 @dataclasses.dataclass(frozen=True)
-class StableRegion:
+class StableRegion(MapGrid):
     """Stability flags over (speed, y, x) and, when refined, the boundary points between
     neighbours of different flags: ``boundary`` rows (speed [m/s], y, x), ``along`` the axis
     bisected for each ("x" or "y")."""
 
-    tyre: str
-    system_name: str
-    x_key: str
-    x_values: np.ndarray
-    y_key: str
-    y_values: np.ndarray
-    speeds: np.ndarray
     stable: np.ndarray  # (speeds, y, x) bool
     method: str  # "routh_hurwitz" or "eigenvalues": how the flags away from the boundary
     eigenvalue_points: int  # points whose flag the eigenvalues decided
