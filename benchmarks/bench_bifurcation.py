@@ -6,8 +6,8 @@ The truck's front axle (tables 5.1, 5.2) with the straight tangent tyre (or ``--
 the Fiala law of examples/truck_limit_cycles.py, speed 5-40 m/s: Hopf points located on a
 36-point grid and refined, then the branch from the Hopf point (``--steps``
 pseudo-arclength steps, cycles converged to 1e-8, Floquet multipliers from the variational
-equations). The field is the compiled one (f and df/dx of one symbolic system,
-:class:`~shimmy_drake.nonlinear.compiled.SymbolicField`); ``--python`` runs the Python
+equations). The field is the compiled one (f of one symbolic system, df/dx by the chain rule,
+:class:`~shimmy_drake.nonlinear.compiled_field.CompiledDerivatives`); ``--python`` runs the Python
 diagram's field (f, and df/dx by AutoDiff) instead, the reference. Printed: the time of
 the Hopf search and of the branch, the time per converged cycle, vector-field evaluations
 per cycle and the cost of one, and the ratio of the time per cycle to one period

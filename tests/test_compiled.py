@@ -92,8 +92,10 @@ def test_each_parameter_set_is_its_own_build_and_equally_exact():
 
 
 def test_transient_agrees_with_the_reference_path():
+    """201 samples: the compiled run records itself in Drake (a VectorLogSink), the Python
+    reference returns to Python at each sample."""
     model = _model("passenger_car", "straight_tangent", FIALA)
-    options = {"duration": 0.2, "initial": {"psi_a": 0.05}, "accuracy": 1e-6, "samples": 21,
+    options = {"duration": 0.2, "initial": {"psi_a": 0.05}, "accuracy": 1e-6, "samples": 201,
                "pulse": SteeringPulse(300.0, 0.05, 0.06)}
     reference = simulate(model, path="python", **options)
     compiled = simulate(model, **options)
@@ -125,7 +127,7 @@ def test_linearization_equals_the_python_one(name, tyre, settings):
 def test_linear_model_follows_the_matrix_exponential():
     model = build_front_axle(load_system("truck"), "rigid_ring")
     transient = simulate(model, duration=0.3, initial={"psi_a": 1e-3}, accuracy=1e-10,
-                         samples=31, path="linear")
+                         samples=301, path="linear")  # recorded in Drake, three chunks
     A = state_matrix(model)
     x0 = np.zeros(len(A))
     x0[model.state_names.index("psi_a")] = 1e-3
@@ -139,7 +141,7 @@ def test_linear_pulse_response_is_the_convolution_of_the_pulse():
     t >= T, b = [0; M_q^-1 e_psi; 0] with M_q the plant's mass matrix."""
     model = build_front_axle(load_system("truck"), "straight_tangent")
     moment, stop = 100.0, 0.01
-    transient = simulate(model, duration=0.1, initial={}, accuracy=1e-11, samples=11,
+    transient = simulate(model, duration=0.1, initial={}, accuracy=1e-11, samples=201,
                          pulse=SteeringPulse(moment, 0.0, stop), path="linear")
     A = state_matrix(model)
     context = model.create_context()

@@ -24,8 +24,14 @@ machine against 40-50 ns per expression node, so the model's 25-35 parameters co
 than its expressions. A build therefore substitutes the values of one parameter set
 (:func:`compiled_model`, cached per model: building costs about 20 ms for the straight
 tangent, printed by ``benchmarks/bench_simulate.py``); a field for continuation keeps as
-Context parameters only those its parameter moves (:class:`CompiledDerivatives`), and adds
-the Jacobian df/dx (Drake's symbolic derivative) as the output.
+Context parameters only those its parameter moves, and adds the Jacobian df/dx
+(:mod:`~shimmy_drake.nonlinear.compiled_field`).
+
+The expressions are built in :func:`~shimmy_drake.nonlinear.simplify.simplified` form, once
+with the parameters symbolic (cached per geometry) and again with their values (per build):
+the truck's straight tangent has 297 expression nodes as built and 147 after, its rigid
+ring 973 and 617 (benchmarks/bench_simulate.py: 9-15 to about 5 us per evaluation, and
+36-40 to about 23).
 """
 
 import dataclasses
@@ -45,7 +51,7 @@ from pydrake.multibody.tree import (
     SpatialInertia_,
     UnitInertia_,
 )
-from pydrake.symbolic import Expression, Jacobian, MakeVectorVariable, Variable
+from pydrake.symbolic import Expression, MakeVectorVariable, Variable
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 from pydrake.systems.primitives import SymbolicVectorSystem
 
@@ -56,10 +62,11 @@ from shimmy_drake.adapters import (
     steering_moment,
 )
 from shimmy_drake.diagrams import FrontAxleModel
-from shimmy_drake.nonlinear.integration import Run, Setup, integrate
+from shimmy_drake.nonlinear.integration import Recorded, Run, Setup, integrate, recorded
+from shimmy_drake.nonlinear.simplify import simplified
 
 # Builds kept per model (a map over caster or speed makes one each).
-_MAX_BUILDS = 8
+MAX_BUILDS = 8
 _BUILDS: dict[int, dict[tuple, "CompiledModel"]] = {}  # per model: parameter sets
 _EXPRESSIONS: dict[int, dict[tuple, "RightHandSide"]] = {}  # per model: geometries
 
@@ -106,15 +113,30 @@ class CompiledModel:
     pulse: Any
     state_names: tuple[str, ...]
     build_seconds: float  # [s] wall time of the build
+    expressions: "NumericRightHandSide"
+    _recordings: dict = dataclasses.field(default_factory=dict, repr=False)
 
     def create_context(self) -> Context:
         """A Context at zero state (the parameters are compiled in)."""
         return self.diagram.CreateDefaultContext()
 
     def setup(self) -> Setup:
-        """This diagram as a simulation path (:mod:`~shimmy_drake.nonlinear.integration`)."""
-        port = self.diagram.GetOutputPort("rim_force")
-        return Setup(self.diagram, lambda context: None, port.Eval)
+        """This model as a simulation path (:mod:`~shimmy_drake.nonlinear.integration`):
+        the symbolic system itself, without the diagram around it (whose framework costs
+        about 0.4 us an evaluation, 5 % of the straight tangent's)."""
+        system = self.diagram.GetSubsystemByName("compiled_model")
+        return Setup(system, lambda context: None, system.get_output_port(0).Eval,
+                     self._recorded)
+
+    def _recorded(self, period: float) -> Recorded:
+        """The system with output [x; F] recording itself every ``period`` [s], built once
+        per period (a build costs about 20 ms, Drake's analysis of the new diagram)."""
+        if period not in self._recordings:
+            while len(self._recordings) >= MAX_BUILDS:
+                self._recordings.pop(next(iter(self._recordings)))
+            self._recordings[period] = recorded(self.expressions.system(record_state=True),
+                                                lambda s: s.get_output_port(0), period)
+        return self._recordings[period]
 
     def derivatives(self, state, time: float = 0.0) -> np.ndarray:
         """The time derivatives of the state (in ``state_names`` order) at ``time`` [s]."""
@@ -141,35 +163,36 @@ def compiled_model(model: FrontAxleModel, system=None, pulse=None) -> CompiledMo
 
     def build() -> CompiledModel:
         start = time.perf_counter()
-        diagram = _diagram(expressions, values)
+        numeric = expressions.at(values)
+        diagram = _diagram(numeric, expressions.name)
         return CompiledModel(diagram, system, pulse, model.state_names,
-                             time.perf_counter() - start + expressions.build_seconds)
+                             time.perf_counter() - start + expressions.build_seconds, numeric)
 
     return _cached(_BUILDS, model, (expressions.key, values), build)
 
 
 def _cached(caches: dict, model: FrontAxleModel, key: tuple, build: Callable) -> Any:
     """``caches``' entry ``key`` for ``model`` (dropped with the model), built by ``build()``
-    when missing; at most ``_MAX_BUILDS`` entries per model, the oldest dropped first."""
+    when missing; at most ``MAX_BUILDS`` entries per model, the oldest dropped first."""
     cache = caches.get(id(model))
     if cache is None:
         cache = caches[id(model)] = {}
         weakref.finalize(model, caches.pop, id(model), None)
     if key not in cache:
-        while len(cache) >= _MAX_BUILDS:
+        while len(cache) >= MAX_BUILDS:
             cache.pop(next(iter(cache)))
         cache[key] = build()
     return cache[key]
 
 
-def _diagram(expressions: "RightHandSide", values: Sequence[float]) -> Diagram:
+def _diagram(numeric: "NumericRightHandSide", name: str) -> Diagram:
     """One ``SymbolicVectorSystem`` with all parameters substituted, its rim force exported
     as ``rim_force``."""
     builder = DiagramBuilder()
-    system = builder.AddNamedSystem("compiled_model", expressions.system(values))
+    system = builder.AddNamedSystem("compiled_model", numeric.system())
     builder.ExportOutput(system.get_output_port(0), "rim_force")
     diagram = builder.Build()
-    diagram.set_name(f"compiled {expressions.name}")
+    diagram.set_name(f"compiled {name}")
     return diagram
 
 
@@ -192,18 +215,36 @@ class RightHandSide:
 
     def substituted(self, values: Sequence[float], free: Sequence[int], *expressions):
         """``expressions`` (lists) with the parameters not in ``free`` (indices) replaced by
-        ``values``, and the free parameters' variables."""
+        ``values``, simplified again (the values make like terms and constant divisors of
+        what were products of parameters: the rigid ring's 880 nodes to 620, in 30 ms), and
+        the free parameters' variables."""
         fixed = {v: Expression(x) for i, (v, x) in enumerate(zip(self.parameters, values,
                                                                  strict=True))
                  if i not in free}
-        return [[e.Substitute(fixed) for e in group] for group in expressions], \
-            [self.parameters[i] for i in free]
+        memo: dict = {}
+        return [[simplified(e.Substitute(fixed), memo) for e in group]
+                for group in expressions], [self.parameters[i] for i in free]
 
-    def system(self, values: Sequence[float]) -> SymbolicVectorSystem:
-        """The system with every parameter at ``values``; output the rim force."""
+    def at(self, values: Sequence[float]) -> "NumericRightHandSide":
+        """The right-hand side with every parameter at ``values``."""
         (dynamics, rim_force), _ = self.substituted(values, (), self.dynamics, self.rim_force)
-        return SymbolicVectorSystem(time=self.time, state=self.state, dynamics=dynamics,
-                                    output=rim_force)
+        return NumericRightHandSide(self.time, self.state, dynamics, rim_force)
+
+
+class NumericRightHandSide(NamedTuple):
+    """Time and state variables, dynamics and rim force of one parameter set."""
+
+    time: Variable
+    state: np.ndarray
+    dynamics: list
+    rim_force: list
+
+    def system(self, record_state: bool = False) -> SymbolicVectorSystem:
+        """The system; output the rim force, after the state where ``record_state``."""
+        output = [*map(Expression, self.state), *self.rim_force] if record_state \
+            else self.rim_force
+        return SymbolicVectorSystem(time=self.time, state=self.state,
+                                    dynamics=self.dynamics, output=output)
 
 
 def right_hand_side(model: FrontAxleModel, system, pulse: bool = False) -> RightHandSide:
@@ -222,13 +263,15 @@ def _right_hand_side(model: FrontAxleModel, system, structure: Structure,
     plant, context, x = symbolic
     forces = _force_expressions(model, system, structure, symbolic)
     nq = plant.num_positions()
-    mass = np.vectorize(lambda e: e.Expand())(plant.CalcMassMatrix(context))
-    rhs = forces.tau + plant.CalcGravityGeneralizedForces(context) - np.array(
-        [e.Expand() for e in plant.CalcBiasTerm(context)])
-    dynamics = [*map(Expression, x[nq:]), *_solve(mass, rhs), *forces.tyre_dynamics]
+    mass = np.vectorize(lambda e: simplified(e.Expand()))(plant.CalcMassMatrix(context))
+    rhs = np.array([simplified(e) for e in forces.tau + plant.CalcGravityGeneralizedForces(
+        context) - np.array([e.Expand() for e in plant.CalcBiasTerm(context)])])
+    dynamics = [*map(Expression, x[nq:]), *_solve(mass, rhs),
+                *map(simplified, forces.tyre_dynamics)]
     return RightHandSide(key, model.diagram.get_name(), forces.time,
                          np.concatenate([x, forces.tyre_state]), forces.parameters,
-                         _expressions(dynamics), _expressions(forces.rim_force), mass,
+                         _expressions(dynamics),
+                         [*map(simplified, _expressions(forces.rim_force))], mass,
                          _expressions(rhs), time.perf_counter() - start)
 
 
@@ -370,103 +413,3 @@ def _output(system, inputs: list) -> Any:
     for index, value in enumerate(inputs):
         system.get_input_port(index).FixValue(context, value)
     return system.get_output_port(0).Eval(context)
-
-
-
-
-class CompiledDerivatives:
-    """f(x, p) and df/dx of ``model`` for a parameter p that ``system_at(p)`` turns into a
-    system (a continuation's field, :func:`~shimmy_drake.nonlinear.vector_field.
-    axle_vector_field`): one ``SymbolicVectorSystem`` with dynamics f and output df/dx
-    (Drake's symbolic derivative, which takes an ``if_then_else``, the Fiala law's
-    sliding, branch by branch), its parameters compiled in but those p has moved, which stay
-    Context parameters; a step that moves another parameter, the geometry or an inertia
-    builds anew (cached)."""
-
-    def __init__(self, model: FrontAxleModel, system_at: Callable):
-        self._model, self._system_at = model, system_at
-        self._builds: dict[tuple, tuple] = {}
-        self._p: tuple | None = None
-        self._free: frozenset[int] = frozenset()
-        self._base: tuple | None = None  # the parameter values the builds started from
-        self._system: SymbolicVectorSystem | None = None
-        self._context: Context | None = None
-        self._assemble: Callable | None = None
-
-    def _at(self, p) -> None:
-        key = tuple(np.atleast_1d(np.asarray(p, float)).tolist())
-        if key == self._p:
-            return
-        system = self._system_at(key[0] if len(key) == 1 else key)
-        expressions = right_hand_side(self._model, system)
-        values = parameter_values(self._model.axle, self._model.tyre, system)
-        if self._base is None:
-            self._base = tuple(values)
-        self._free |= {i for i, (a, b) in enumerate(zip(values, self._base, strict=True))
-                       if a != b}
-        fixed = tuple(v for i, v in enumerate(self._base) if i not in self._free)
-        build = (expressions.key, self._free, fixed)
-        if build not in self._builds:
-            while len(self._builds) >= _MAX_BUILDS:
-                self._builds.pop(next(iter(self._builds)))
-            self._builds[build] = _field_system(expressions, self._base, sorted(self._free))
-        self._system, self._context, self._assemble = self._builds[build]
-        free = sorted(self._free)
-        if free:
-            self._context.get_mutable_numeric_parameter(0).SetFromVector(
-                [values[i] for i in free])
-        self._p = key
-
-    def __call__(self, x: np.ndarray, p) -> np.ndarray:
-        self._at(p)
-        self._context.SetContinuousState(x)
-        return self._system.EvalTimeDerivatives(self._context).CopyToVector()
-
-    def jacobian(self, x: np.ndarray, p) -> np.ndarray | None:
-        """df/dx at (x, p); None where the symbolic derivative is NaN (on a switch of the
-        slip law, or where an absolute value's argument is zero)."""
-        self._at(p)
-        self._context.SetContinuousState(x)
-        value = self._assemble(self._system.get_output_port(0).Eval(self._context))
-        return value if np.all(np.isfinite(value)) else None
-
-
-def _field_system(expressions: RightHandSide, values: Sequence[float], free: Sequence[int]):
-    """The field's system: dynamics f, output the pieces of df/dx that depend on the state
-    or the free parameters; a Context of it; and the function from that output to df/dx.
-
-    The rows of dv/dt = M^-1 r are assembled in numpy as M^-1 (dr/dx - dM/dx_j a), a =
-    M^-1 r, from M, r and their derivatives, rather than differentiated through the closed
-    form of the inverse (whose quotient rule makes those rows 5-10x the size); the tyre's
-    rows are Drake's symbolic derivative, and constant entries are filled in once."""
-    state = expressions.state
-    n, nv = len(state), len(expressions.forces)
-    nq = nv  # dq/dt = v for these plants' prismatic and revolute joints
-    mass = list(expressions.mass.ravel())
-    (dynamics, forces, mass), parameters = expressions.substituted(
-        values, free, expressions.dynamics, expressions.forces, mass)
-    pieces = np.concatenate([
-        forces, mass, Jacobian(np.array(mass), state[:nq]).ravel(),
-        Jacobian(np.array(forces), state).ravel(),
-        Jacobian(np.array(dynamics[nq + nv:]), state).ravel()])
-    varying = [i for i, e in enumerate(pieces) if e.GetVariables().size() > 0]
-    constant = np.array([0.0 if i in varying else e.Evaluate() for i, e in enumerate(pieces)])
-    system = SymbolicVectorSystem(state=state, parameter=parameters, dynamics=dynamics,
-                                  output=list(pieces[varying]))
-    ends = np.cumsum([nv, nv * nv, nv * nv * nq, nv * n])
-
-    def assemble(output: np.ndarray) -> np.ndarray:
-        full = constant.copy()
-        full[varying] = output
-        r, M, dM, dr, tyre = np.split(full, ends)
-        M = M.reshape(nv, nv)
-        acceleration = np.linalg.solve(M, r)
-        dr = dr.reshape(nv, n)
-        dr[:, :nq] -= np.einsum("ijk,j->ik", dM.reshape(nv, nv, nq), acceleration)
-        jacobian = np.zeros((n, n))
-        jacobian[:nq, nq:nq + nv] = np.eye(nq, nv)  # dq/dt = v
-        jacobian[nq:nq + nv] = np.linalg.solve(M, dr)
-        jacobian[nq + nv:] = tyre.reshape(n - nq - nv, n)
-        return jacobian
-
-    return system, system.CreateDefaultContext(), assemble

@@ -9,16 +9,21 @@ that mean nothing.
 
 import dataclasses
 from collections.abc import Callable, Sequence
+from typing import NamedTuple
 
 import numpy as np
 from pydrake.systems.analysis import ResetIntegratorFromFlags, Simulator
-from pydrake.systems.framework import Context, Diagram
+from pydrake.systems.framework import Context, Diagram, DiagramBuilder, OutputPort, System
+from pydrake.systems.primitives import LogVectorOutput, VectorLogSink
 
 from shimmy_drake.errors import ShimmyError
 
 # Largest steering angle [rad] of a meaningful run: the tyre models are linear in slip and
 # the rim motion is taken in small angles (thesis sec. 4.2).
 MAX_STEERING_ANGLE = 0.5
+# Samples between the returns to Python of a recorded run (its divergence checks), and the
+# fewest samples for which a run is recorded.
+_CHUNK = 100
 
 
 @dataclasses.dataclass(frozen=True)
@@ -34,9 +39,23 @@ class SteeringPulse:
 class Setup:
     """What a simulation path integrates and how it is prepared and read."""
 
-    diagram: Diagram
+    diagram: System  # a Diagram, or the compiled model's one leaf system
     prepare: Callable[[Context], None]  # parameters (and pulse) into the root Context
     rim_force: Callable[[Context], np.ndarray]  # [F_y, M_x, M_z] at the root Context
+    # The same model, its parameters built in, with a recorder of [x; F] every ``period``
+    # [s] (a ``VectorLogSink``): a run of more than ``_CHUNK`` samples then returns to
+    # Python every ``_CHUNK`` samples instead of at each (the truck's straight tangent over
+    # 0.5 s: 1001 returns cost 40 ms, its 4509 evaluations 22 ms), at about 1.5 us an
+    # evaluation for the diagram around the system.
+    recorded: Callable[[float], "Recorded"] | None = None
+
+
+class Recorded(NamedTuple):
+    """A diagram that records its own state and rim force: its ``log`` sink's input is
+    [x; F_y, M_x, M_z]."""
+
+    diagram: Diagram
+    log: VectorLogSink
 
 
 @dataclasses.dataclass(frozen=True)
@@ -49,18 +68,27 @@ class Run:
     derivative_evaluations: int
 
 
+def recorded(system: System, port_of: Callable[[System], OutputPort],
+             period: float) -> Recorded:
+    """``system`` with a ``VectorLogSink`` of its output port ``port_of(system)`` (which
+    gives [x; F]) every ``period`` [s]."""
+    builder = DiagramBuilder()
+    builder.AddSystem(system)
+    log = LogVectorOutput(port_of(system), builder, period)
+    return Recorded(builder.Build(), log)
+
+
 def integrate(setup: Setup, initial_state: Sequence[float], *, duration: float,
               samples: int, steering: int, integrator: str = "runge_kutta3",
               accuracy: float = 1e-6) -> Run:
     """Integrate ``setup`` from ``initial_state`` for ``duration`` [s], sampled at
     ``samples`` equally spaced times; ``steering`` is the index of psi_a in the state."""
-    simulator = Simulator(setup.diagram)
+    if setup.recorded is not None and samples > _CHUNK:
+        return _recorded_run(setup.recorded(duration / (samples - 1)), initial_state,
+                             duration, samples, steering, integrator, accuracy)
+    simulator = _simulator(setup.diagram, setup.prepare, initial_state, duration, integrator,
+                           accuracy)
     context = simulator.get_mutable_context()
-    setup.prepare(context)
-    context.SetContinuousState(np.asarray(initial_state, dtype=float))
-    ResetIntegratorFromFlags(simulator, integrator, max_step_size=duration / 50)
-    simulator.get_mutable_integrator().set_target_accuracy(accuracy)
-    simulator.Initialize()
     times = np.linspace(0.0, duration, samples)
     history = np.empty((len(initial_state), samples))
     forces = np.empty((3, samples))
@@ -69,15 +97,62 @@ def integrate(setup: Setup, initial_state: Sequence[float], *, duration: float,
         _advance(simulator, t, accuracy)
         history[:, k] = state.CopyToVector()
         forces[:, k] = setup.rim_force(context)
-        if not np.all(np.isfinite(history[:, k])) or abs(history[steering, k]) > \
-                MAX_STEERING_ANGLE:
-            raise ShimmyError(
-                f"simulation diverged at t = {t:.4g} s: |psi_a| = "
-                f"{abs(history[steering, k]):.3g} rad > {MAX_STEERING_ANGLE} rad, beyond the "
-                "small-angle models; the axle is unstable here (see `shimmy-drake modes`): "
-                "shorten --duration or reduce --initial")
+        _check(history[:, k:k + 1], times[k:k + 1], steering)
     evaluations = simulator.get_integrator().get_num_derivative_evaluations()
     return Run(times, history, forces, evaluations)
+
+
+def _simulator(diagram: System, prepare: Callable[[Context], None], initial_state,
+               duration: float, integrator: str, accuracy: float) -> Simulator:
+    """An initialized Simulator of ``diagram`` from ``initial_state``."""
+    simulator = Simulator(diagram)
+    context = simulator.get_mutable_context()
+    prepare(context)
+    context.SetContinuousState(np.asarray(initial_state, dtype=float))
+    ResetIntegratorFromFlags(simulator, integrator, max_step_size=duration / 50)
+    simulator.get_mutable_integrator().set_target_accuracy(accuracy)
+    simulator.Initialize()
+    return simulator
+
+
+def _recorded_run(recorded: Recorded, initial_state, duration: float, samples: int,
+                  steering: int, integrator: str, accuracy: float) -> Run:
+    """The run of a diagram that records itself: the same steps as sample by sample (the
+    recorder's publish times end steps as ``AdvanceTo`` does), checked every ``_CHUNK``
+    samples."""
+    simulator = _simulator(recorded.diagram, lambda context: None, initial_state, duration,
+                           integrator, accuracy)
+    log = recorded.log.FindLog(simulator.get_context())
+    times = np.linspace(0.0, duration, samples)
+    checked = 0
+    n = len(initial_state)
+    for t in [*times[_CHUNK::_CHUNK], duration]:
+        try:
+            _advance(simulator, t, accuracy)
+        finally:  # a run that diverged before Drake gave up is refused as diverged
+            data = log.data()
+            _check(data[:n, checked:], log.sample_times()[checked:], steering)
+        checked = data.shape[1]
+    if checked < samples:  # the last publish time rounded past the end: the end state
+        port = recorded.log.get_input_port()
+        data = np.column_stack([data, port.Eval(recorded.log.GetMyContextFromRoot(
+            simulator.get_context()))])
+    evaluations = simulator.get_integrator().get_num_derivative_evaluations()
+    return Run(times, data[:n, :samples], data[n:, :samples], evaluations)
+
+
+def _check(states: np.ndarray, times: np.ndarray, steering: int) -> None:
+    """A refusal at the first sample (column of ``states``) that is not finite or beyond
+    the small-angle range."""
+    bad = ~np.all(np.isfinite(states), axis=0) | (np.abs(states[steering]) >
+                                                   MAX_STEERING_ANGLE)
+    if np.any(bad):
+        k = int(np.argmax(bad))
+        raise ShimmyError(
+            f"simulation diverged at t = {times[k]:.4g} s: |psi_a| = "
+            f"{abs(states[steering, k]):.3g} rad > {MAX_STEERING_ANGLE} rad, beyond the "
+            "small-angle models; the axle is unstable here (see `shimmy-drake modes`): "
+            "shorten --duration or reduce --initial")
 
 
 def _advance(simulator: Simulator, time: float, accuracy: float) -> None:

@@ -6,6 +6,8 @@ Only a model that is linear already has a meaningful linear run: linear slip law
 kingpin friction, no free play; otherwise the run would silently be a different model.
 """
 
+import functools
+
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder, InputPortSelection
 from pydrake.systems.primitives import (
@@ -19,7 +21,7 @@ from pydrake.trajectories import PiecewisePolynomial
 from shimmy_drake.diagrams import FrontAxleModel
 from shimmy_drake.errors import ShimmyError
 from shimmy_drake.nonlinear.compiled import compiled_model
-from shimmy_drake.nonlinear.integration import Setup, SteeringPulse
+from shimmy_drake.nonlinear.integration import Recorded, Setup, SteeringPulse, recorded
 from shimmy_drake.tyres.interface import slip_law_of
 
 
@@ -52,14 +54,28 @@ def linear_setup(model: FrontAxleModel, system, pulse=None) -> Setup:
     # state (an equilibrium) under a unit moment.
     B = compiled_model(model, system, SteeringPulse(1.0, 0.0, 1.0)).derivatives(
         np.zeros(len(A))).reshape(-1, 1)
+    diagram = _linear_diagram(A, B, C, pulse)
+    diagram.set_name(f"linear model of {model.diagram.get_name()}")
+    full = np.vstack([np.eye(len(A)), C])  # output [x; F] for the recorded run
+
+    @functools.lru_cache(maxsize=4)
+    def record(period: float) -> Recorded:
+        return recorded(_linear_diagram(A, B, full, pulse),
+                        lambda d: d.GetOutputPort("rim_force"), period)
+
+    return Setup(diagram, lambda context: None, diagram.GetOutputPort("rim_force").Eval,
+                 record)
+
+
+def _linear_diagram(A: np.ndarray, B: np.ndarray, C: np.ndarray, pulse):
+    """dx/dt = A x + B M(t), output C x as ``rim_force``, M the pulse's moment."""
     builder = DiagramBuilder()
-    plant = builder.AddNamedSystem("linear_model", LinearSystem(A, B, C, np.zeros((3, 1))))
+    plant = builder.AddNamedSystem("linear_model",
+                                   LinearSystem(A, B, C, np.zeros((len(C), 1))))
     builder.Connect(builder.AddSystem(_moment_source(pulse)).get_output_port(0),
                     plant.get_input_port(0))
     builder.ExportOutput(plant.get_output_port(0), "rim_force")
-    diagram = builder.Build()
-    diagram.set_name(f"linear model of {model.diagram.get_name()}")
-    return Setup(diagram, lambda context: None, diagram.GetOutputPort("rim_force").Eval)
+    return builder.Build()
 
 
 def _moment_source(pulse):

@@ -26,7 +26,7 @@ from pydrake.autodiffutils import ExtractGradient, ExtractValue, InitializeAutoD
 from pydrake.systems.framework import Context, System
 
 from shimmy_drake.diagrams import FrontAxleModel
-from shimmy_drake.nonlinear.compiled import CompiledDerivatives
+from shimmy_drake.nonlinear.compiled_field import CompiledDerivatives
 from shimmy_drake.parameters import with_values
 
 _CUBE_ROOT_EPS = np.finfo(float).eps ** (1.0 / 3.0)
@@ -38,7 +38,7 @@ class VectorField:
     tuple of numbers for a field in several parameters.
 
     ``compiled``: an optional faster evaluation of the same f, a callable ``(x, p) -> dx/dt``
-    (:class:`~shimmy_drake.nonlinear.compiled.CompiledDerivatives`); f then uses it and
+    (:class:`~shimmy_drake.nonlinear.compiled_field.CompiledDerivatives`); f then uses it and
     ``system`` serves the Jacobian only."""
 
     def __init__(self, system: System, set_parameter: Callable[[Context, float], None],
