@@ -22,16 +22,17 @@ Why the parameters are compiled in: a ``SymbolicVectorSystem`` writes every vari
 its Context into its environment at every evaluation, about 0.6 us per parameter on this
 machine against 40-50 ns per expression node, so the model's 25-35 parameters cost more
 than its expressions. A build therefore substitutes the values of one parameter set
-(:func:`compiled_model`, cached per model: building costs about 20 ms for the straight
-tangent, printed by ``benchmarks/bench_simulate.py``); a field for continuation keeps as
+(:func:`compiled_model`, cached per model: for the truck's straight tangent a build costs
+10-15 ms for a new speed and about 30 ms for a new geometry, printed by
+``benchmarks/bench_simulate.py``); a field for continuation keeps as
 Context parameters only those its parameter moves, and adds the Jacobian df/dx
 (:mod:`~shimmy_drake.nonlinear.compiled_field`).
 
 The expressions are built in :func:`~shimmy_drake.nonlinear.simplify.simplified` form, once
 with the parameters symbolic (cached per geometry) and again with their values (per build):
 the truck's straight tangent has 297 expression nodes as built and 147 after, its rigid
-ring 973 and 617 (benchmarks/bench_simulate.py: 9-15 to about 5 us per evaluation, and
-36-40 to about 23).
+ring 973 and 617 (benchmarks/bench_simulate.py: 9-15 to 5-8 us per evaluation, and 36-40
+to 22-27).
 """
 
 import dataclasses
