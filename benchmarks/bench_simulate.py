@@ -13,7 +13,9 @@ samples, RK3 (``runge_kutta3``) at accuracy 1e-6:
   (``simulate --linear``).
 - per evaluation: a run sampled at its end only (no Python between steps) divided by its
   derivative evaluations (the integrator's own work included); ``Simulator``: the run with
-  1001 samples (each a return to Python); ``simulate()``: the call a user makes, with the
+  1001 samples (the Python path returns to Python at each; the compiled and linear paths
+  record themselves in Drake and return every 100 samples, ``integration.py``);
+  ``simulate()``: the call a user makes, with the
   fit of the oscillation and the linear modes beside it.
 - error: the largest deviation over samples and states from exp(A t) x0 (A: the state
   matrix, equal to the thesis's closed form to 1e-12, tests/test_*_axle.py).
