@@ -28,7 +28,11 @@ pseudo-arclength in the scaled u, the step adding tau . W (u - u_k) = ds. Newton
 
 (continuation.py's pieces; grad g by forward differences of g, one monodromy each) is the
 chord of the last converged point, improved by Broyden's update, so an iteration costs one
-flow and one monodromy. On the Hopf normal form with a quintic term the curve is
+flow and one monodromy. The predictor's tangent tau is the null vector of that matrix for
+the first step and then the secant of the last two points: the matrix's tangent carries
+grad g's difference error (on the truck it pointed up to 75 deg off the next secant, and
+its steps failed and shrank to 0.002 near 2.9 deg of caster, where the secant's go on at
+full length). On the Hopf normal form with a quintic term the curve is
 mu = a^2 / (4 b) (tests/test_bifurcation.py).
 """
 
@@ -245,7 +249,8 @@ def _half(problem: _Problem, start, direction: float, bounds, steps: int,
             return points, "left the parameter range"
         problem.rebordered(v, f_ref, M, orbit)
         matrix = problem.matrix(v, v[:n], M)
-        tangent = unit_tangent(matrix, tangent, w)
+        secant = (v - u) * w  # scaled, as the tangent
+        tangent = secant / np.linalg.norm(secant)
         cycle = _cycle(problem, v, M, orbit)
         points.append((v, cycle))
         if on_point is not None:

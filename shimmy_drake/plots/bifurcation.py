@@ -127,7 +127,8 @@ def plot_hopf_curve(curve: HopfCurve, stability_map: StabilityMap, system,
                   label=None if k else "folds of cycles by continuation\n(bistable "
                                        "between them and the Hopf curve: straight\nrunning "
                                        "stable, shimmy after a large disturbance)")
-    axis.legend(loc="best", fontsize="small")
+    # Below the axes: the map fills them, and any corner may hold a curve.
+    axis.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, fontsize="small")
     law = getattr(system.tyre, "slip_law", "linear")
     axis.set_title(f"{system.name}\n{tyre_label(stability_map.tyre)} tyre, {law} slip law: "
                    "Hopf curve over the linear map (red: unstable, blue: stable)")
