@@ -124,14 +124,14 @@ class CompiledModel:
     def setup(self) -> Setup:
         """This model as a simulation path (:mod:`~shimmy_drake.nonlinear.integration`):
         the symbolic system itself, without the diagram around it (whose framework costs
-        about 0.4 us an evaluation, 5 % of the straight tangent's)."""
+        0.4-0.8 us an evaluation, 10-15 % of the straight tangent's)."""
         system = self.diagram.GetSubsystemByName("compiled_model")
         return Setup(system, lambda context: None, system.get_output_port(0).Eval,
                      self._recorded)
 
     def _recorded(self, period: float) -> Recorded:
         """The system with output [x; F] recording itself every ``period`` [s], built once
-        per period (a build costs about 20 ms, Drake's analysis of the new diagram)."""
+        per period (1.5 ms for the truck's rigid ring)."""
         if period not in self._recordings:
             while len(self._recordings) >= MAX_BUILDS:
                 self._recordings.pop(next(iter(self._recordings)))
