@@ -132,12 +132,9 @@ class CompiledModel:
     def _recorded(self, period: float) -> Recorded:
         """The system with output [x; F] recording itself every ``period`` [s], built once
         per period (1.5 ms for the truck's rigid ring)."""
-        if period not in self._recordings:
-            while len(self._recordings) >= MAX_BUILDS:
-                self._recordings.pop(next(iter(self._recordings)))
-            self._recordings[period] = recorded(self.expressions.system(record_state=True),
-                                                lambda s: s.get_output_port(0), period)
-        return self._recordings[period]
+        return bounded(self._recordings, period, lambda: recorded(
+            self.expressions.system(record_state=True), lambda s: s.get_output_port(0),
+            period))
 
     def derivatives(self, state, time: float = 0.0) -> np.ndarray:
         """The time derivatives of the state (in ``state_names`` order) at ``time`` [s]."""
@@ -179,6 +176,12 @@ def _cached(caches: dict, model: FrontAxleModel, key: tuple, build: Callable) ->
     if cache is None:
         cache = caches[id(model)] = {}
         weakref.finalize(model, caches.pop, id(model), None)
+    return bounded(cache, key, build)
+
+
+def bounded(cache: dict, key, build: Callable) -> Any:
+    """``cache[key]``, built by ``build()`` when missing; at most ``MAX_BUILDS`` entries, the
+    oldest dropped first."""
     if key not in cache:
         while len(cache) >= MAX_BUILDS:
             cache.pop(next(iter(cache)))

@@ -39,8 +39,8 @@ from pydrake.systems.primitives import SymbolicVectorSystem
 
 from shimmy_drake.diagrams import FrontAxleModel
 from shimmy_drake.nonlinear.compiled import (
-    MAX_BUILDS,
     RightHandSide,
+    bounded,
     parameter_values,
     right_hand_side,
 )
@@ -77,11 +77,8 @@ class CompiledDerivatives:
                        if a != b}
         fixed = tuple(v for i, v in enumerate(self._base) if i not in self._free)
         build = (expressions.key, self._free, fixed)
-        if build not in self._builds:
-            while len(self._builds) >= MAX_BUILDS:
-                self._builds.pop(next(iter(self._builds)))
-            self._builds[build] = field_build(expressions, self._base, sorted(self._free))
-        self._build = self._builds[build]
+        self._build = bounded(self._builds, build, lambda: field_build(
+            expressions, self._base, sorted(self._free)))
         self._build.set_parameters([values[i] for i in sorted(self._free)])
         self._p, self._key = p, key
 
