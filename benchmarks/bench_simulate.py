@@ -35,6 +35,24 @@ samples, RK3 (``runge_kutta3``) at accuracy 1e-6:
   runge_kutta5) against the same two runs as at the issue's filing (the Python diagram,
   runge_kutta3), both at accuracy 1e-5, with the bracket each finds.
 
+- floors: what Drake's primitives cost per evaluation on this machine beside the rigid
+  ring's compiled system, each a fixed-step RK3 run in the same process, as ratios to a
+  bare ``LinearSystem`` of the ring's 20 states (the integrator and framework alone):
+  - a ``SymbolicVectorSystem`` whose rows are -x_i: its fixed cost, the environment of
+    variables it copies and fills at each evaluation;
+  - one whose row i is the plain sum of what the ring's row i reads: its variables and
+    its kinematic functions of q (``compiled_field.kinematic_atoms``: cos, sin, the two
+    atan2 of the rim's yaw and camber, the rational terms of their rates), each as built.
+    No row of a ``SymbolicVectorSystem`` shares with another, so an exact one-system form
+    of the ring costs about this much or more;
+  - a ``Diagram`` of a 4-state ``SymbolicVectorSystem`` (the plant, trivial rows, its
+    output the kinematic functions, each evaluated once) and a 16-state ``LinearSystem``
+    (the tyre) in feedback: the floor of a split into a linear tyre and a nonlinear plant,
+    before the plant's own rows and J^T F;
+  - a Python ``LeafSystem`` of 20 states with rows -x_i (one vector in, one out): the
+    floor of any right-hand side with Python on the hot path, compiled code called from
+    it included.
+
 The issue's targets (issue 19): per evaluation <= 5 us for the straight tangent, <= 10 us
 for the rigid ring; compiled Simulator run <= 0.5 x solve_ivp at equal error; the
 limit-cycle example >= 5x faster.
@@ -45,11 +63,16 @@ import time
 
 import numpy as np
 import scipy.linalg
+from pydrake.symbolic import Expression, MakeVectorVariable
+from pydrake.systems.analysis import ResetIntegratorFromFlags, Simulator
+from pydrake.systems.framework import DiagramBuilder, LeafSystem
+from pydrake.systems.primitives import LinearSystem, SymbolicVectorSystem
 from scipy.integrate import solve_ivp
 from timing import best_each
 
 from shimmy_drake import build_front_axle, load_system, state_matrix, with_values
 from shimmy_drake.nonlinear.compiled import compiled_model
+from shimmy_drake.nonlinear.compiled_field import kinematic_atoms
 from shimmy_drake.nonlinear.integration import integrate
 from shimmy_drake.nonlinear.limit_cycles import limit_cycle
 from shimmy_drake.nonlinear.linear_model import linear_setup
@@ -146,6 +169,7 @@ def main() -> None:
 
     compare(model, system, x0, times, reference, derivatives, args.repeat)
     limit_cycles(model, args.cycle_duration)
+    floors(build_front_axle(load_system("truck"), "rigid_ring"), args.repeat)
     for change in ({"speed": 17.0}, {"axle.caster_deg": 4.0}):
         start = time.perf_counter()
         compiled_model(model, with_values(system, change))
@@ -180,6 +204,86 @@ def limit_cycles(model, duration: float) -> None:
     print(f"limit cycle at 22 m/s, 2 runs of {duration:g} s: now {now:.2f} s (bracket "
           f"{cycle.psi_from_below:.4f}-{cycle.psi_from_above:.4f} rad), at the issue's filing "
           f"{then:.2f} s (bracket {low:.4f}-{high:.4f} rad): {then / now:.1f}x")
+
+
+FLOOR_STEP = 1e-4  # [s] fixed RK3 step of the floor runs
+FLOOR_DURATION = 0.1  # [s]
+
+
+def per_evaluation(system) -> float:
+    """Wall time [s] per derivative evaluation of a fixed-step RK3 run of ``system`` from
+    1e-3 in every state."""
+    simulator = Simulator(system)
+    context = simulator.get_mutable_context()
+    context.SetContinuousState(np.full(context.num_continuous_states(), 1e-3))
+    ResetIntegratorFromFlags(simulator, "runge_kutta3", FLOOR_STEP)
+    simulator.get_mutable_integrator().set_fixed_step_mode(True)
+    simulator.Initialize()
+    start = time.perf_counter()
+    simulator.AdvanceTo(FLOOR_DURATION)
+    return ((time.perf_counter() - start)
+            / simulator.get_integrator().get_num_derivative_evaluations())
+
+
+def split_diagram(x: np.ndarray, tyre_states: int, atoms: list):
+    """A ``SymbolicVectorSystem`` of state ``x`` (trivial rows, output x and ``atoms``,
+    expressions in x) and a ``LinearSystem`` of ``tyre_states`` (input that output, output
+    3 forces to the plant) in feedback."""
+    force = MakeVectorVariable(3, "F")
+    builder = DiagramBuilder()
+    plant = builder.AddSystem(SymbolicVectorSystem(
+        state=x, input=force, dynamics=-x + 1e-3 * sum(force),
+        output=[*map(Expression, x), *atoms]))
+    width = plant.get_output_port(0).size()
+    tyre = builder.AddSystem(LinearSystem(
+        -np.eye(tyre_states), np.full((tyre_states, width), 1e-2),
+        np.full((3, tyre_states), 1e-2), np.zeros((3, width))))
+    builder.Connect(plant.get_output_port(0), tyre.get_input_port(0))
+    builder.Connect(tyre.get_output_port(0), plant.get_input_port(0))
+    return builder.Build()
+
+
+class PythonRows(LeafSystem):
+    """dx/dt = -x in Python, ``size`` continuous states."""
+
+    def __init__(self, size: int):
+        super().__init__()
+        self.DeclareContinuousState(size)
+
+    def DoCalcTimeDerivatives(self, context, derivatives):
+        derivatives.get_mutable_vector().SetFromVector(
+            -context.get_continuous_state_vector().CopyToVector())
+
+
+def floors(model, repeat: int) -> None:
+    """The floor rows (see the module's docstring) for ``model``, the rigid ring."""
+    numeric = compiled_model(model, model.system).expressions
+    x, n = numeric.state, len(numeric.state)
+    plant_states = 2 * model.axle.plant.num_positions()
+    rows, atom_variables, atoms = kinematic_atoms(numeric.dynamics, x[:plant_states // 2])
+    atom_of = {v.get_id(): a for v, a in zip(atom_variables, atoms, strict=True)}
+    reads = [[atom_of.get(v.get_id(), Expression(v)) for v in row.GetVariables()]
+             for row in rows]
+    systems = {
+        f"LinearSystem, {n} states (baseline)": LinearSystem(
+            -np.eye(n), np.zeros((n, 0)), np.zeros((0, n)), np.zeros((0, 0))),
+        f"SymbolicVectorSystem, {n} states, rows -x_i": SymbolicVectorSystem(
+            state=x, dynamics=[-Expression(v) for v in x]),
+        f"SymbolicVectorSystem, rows the sums of the ring's {sum(map(len, reads))} reads "
+        f"({len(atoms)} kinematic functions)":
+            SymbolicVectorSystem(state=x, dynamics=[-sum(r) for r in reads]),
+        f"Diagram SVS ({plant_states}, trivial, its output the {len(atoms)} functions) + "
+        f"LinearSystem ({n - plant_states})": split_diagram(x[:plant_states], n - plant_states,
+                                                            atoms),
+        f"Python LeafSystem, {n} states, rows -x_i": PythonRows(n),
+        "the rigid ring's compiled system": numeric.system(),
+    }
+    timed = [min(runs) for runs in zip(*[[per_evaluation(s) for s in systems.values()]
+                                          for _ in range(repeat)], strict=True)]
+    print(f"floors on this machine, fixed-step RK3 (h = {FLOOR_STEP:g} s), per "
+          "evaluation [us] and ratio to the baseline:")
+    for name, seconds in zip(systems, timed, strict=True):
+        print(f"  {name:90s} {seconds * 1e6:7.2f} {seconds / timed[0]:6.2f}")
 
 
 if __name__ == "__main__":

@@ -33,6 +33,15 @@ with the parameters symbolic (cached per geometry) and again with their values (
 the truck's straight tangent has 297 expression nodes as built and 147 after, its rigid
 ring 973 and 617 (benchmarks/bench_simulate.py: 9-15 to 5-8 us per evaluation, and 36-40
 to 22-27).
+
+Why one system and not a diagram of the plant, the rim kinematics and the tyre, which would
+evaluate each shared subexpression once: a ``Diagram``'s framework costs more than that
+saves. A plant system with trivial rows that gives the ring's nine kinematic functions
+once, in feedback with a ``LinearSystem`` tyre, costs 8-10x a bare ``LinearSystem`` of the
+same 20 states per evaluation, and the rigid ring split into a plant ``SymbolicVectorSystem``
+(input the rim force, output the rim motion) and an ``AffineSystem`` tyre measured
+0.72-0.93x the one system per evaluation, 1.05x in a recorded run of 1001 samples
+(``benchmarks/bench_simulate.py`` prints the floors).
 """
 
 import dataclasses
